@@ -1,0 +1,1 @@
+# Benchmarks: see issue 5 (polyhit-bench).

@@ -1,0 +1,41 @@
+# polyhit::kernels: the static library.
+
+add_library(polyhit_kernels STATIC
+  src/convexity.cpp
+  src/dispatch.cpp
+  src/isa.cpp
+  src/polygon_soup.cpp
+  src/prepared.cpp
+  src/query.cpp
+  src/tests.cpp
+  src/triangle_soup.cpp
+  src/weights.cpp)
+add_library(polyhit::kernels ALIAS polyhit_kernels)
+set_target_properties(polyhit_kernels PROPERTIES OUTPUT_NAME polyhit EXPORT_NAME kernels)
+target_compile_features(polyhit_kernels PUBLIC cxx_std_20)
+target_include_directories(polyhit_kernels
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> PUBLIC Threads::Threads)
+# Bit-identical results on every ISA: no contraction of a*b+c into an FMA anywhere.
+target_compile_options(polyhit_kernels PRIVATE -ffp-contract=off -Wall -Wextra)
+
+# One translation unit per (ISA, kind), each compiled with that ISA's flags only.
+set(POLYHIT_ISAS scalar sse4_2 avx2 avx512)
+set(arch_scalar "polyhit::simd::scalar_arch")
+set(arch_sse4_2 "xsimd::sse4_2")
+set(arch_avx2   "xsimd::fma3<xsimd::avx2>")
+set(arch_avx512 "xsimd::avx512bw")
+set(flags_scalar "")
+set(flags_sse4_2 -msse4.2)
+set(flags_avx2   -mavx2 -mfma)
+set(flags_avx512 -mavx512f -mavx512bw -mavx512dq -mavx512vl -mavx512cd -mavx2 -mfma)
+foreach(isa IN LISTS POLYHIT_ISAS)
+  foreach(KIND triangles polygons)
+    set(ARCH "${arch_${isa}}")
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/kernels_${isa}_${KIND}.cpp)
+    configure_file(src/instantiate.cpp.in ${out} @ONLY)
+    target_sources(polyhit_kernels PRIVATE ${out})
+    set_source_files_properties(${out} PROPERTIES COMPILE_OPTIONS "${flags_${isa}}")
+  endforeach()
+endforeach()

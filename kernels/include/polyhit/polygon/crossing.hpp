@@ -1,0 +1,75 @@
+// polyhit/polygon/crossing.hpp: the lecture's method 2. After the ray-plane step, drop
+// the dominant axis of n and count the polygon edges that cross the +x ray from the
+// projected hit point P; odd is inside (even-odd rule).
+//
+// Half-open rule: a vertex with y == P.y counts as below, so an edge straddles the ray
+// when lo.y <= P.y < hi.y, and a vertex on the ray is counted once. Each edge is stored
+// with its endpoints ordered by y (lo, hi), so both polygons that share an edge store
+// and evaluate it identically; P on the edge itself (E = 0) counts as a crossing.
+#pragma once
+
+#include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/plane.hpp"
+
+namespace polyhit::polygon {
+
+struct Crossing {
+  enum Head { nx, ny, nz, k, head_count };
+  enum Slot { lo_x, lo_y, hi_y, ex, ey, slot_count };  // edge i, from vertex i to i+1
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = true;
+  static constexpr bool reports_fan = false;
+
+  static int pack(const Geometry& g, float* head, float* slots) {
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k};
+    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    const std::size_t n = g.vertices.size();
+    for (std::size_t i = 0; i <= n; ++i) {
+      float ax, ay, bx, by;
+      project(g.vertices[i % n], g.axis, ax, ay);
+      project(g.vertices[(i + 1) % n], g.axis, bx, by);
+      if (by < ay || (by == ay && bx < ax)) std::swap(ax, bx), std::swap(ay, by);
+      float* s = slots + i * slot_count;
+      s[lo_x] = ax, s[lo_y] = ay, s[hi_y] = by, s[ex] = bx - ax, s[ey] = by - ay;
+    }
+    return g.axis;
+  }
+
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int axis, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    const auto& r = rd.ray;
+    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    hit.t = t;
+    hit.U = hit.V = F(0.f);
+    hit.den = F(1.f);
+    if (simd::none(valid)) return valid;
+
+    // project the hit point
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    const F px = r.o[i] + t * r.d[i];
+    const F py = r.o[j] + t * r.d[j];
+
+    M odd = M(false);
+    for (int e = 0; e < prim.max_count(); ++e) {
+      const F ly = prim.slot(e, lo_y);
+      const M straddles = prim.live(e) & (ly <= py) & (py < prim.slot(e, hi_y));
+      // P left of the upward edge (or on it): the crossing is at or right of P
+      const F side = prim.slot(e, ex) * (py - ly) - prim.slot(e, ey) * (px - prim.slot(e, lo_x));
+      odd = odd ^ (straddles & (side >= F(0.f)));
+    }
+    return valid & odd;
+  }
+};
+
+}  // namespace polyhit::polygon

@@ -1,0 +1,89 @@
+// polyhit/polygon/fan_barycentric.hpp: the lecture's method 4 on the fan from V_0 of a
+// convex polygon. After the ray-plane step, each fan triangle (A, B, C) =
+// (V_0, V_{f+1}, V_{f+2}) gives lambda_1 = D(PBC)/D(ABC), lambda_2 = D(APC)/D(ABC),
+// lambda_3 = D(ABP)/D(ABC) with D(XYZ) = n.((Y-X) x (Z-X)) for the polygon's normal n;
+// the first fan triangle with all three >= 0 holds P, and u = lambda_2, v = lambda_3.
+// Convex polygons only: the soup refuses others when this test is prepared.
+#pragma once
+
+#include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/plane.hpp"
+#include "polyhit/simd/triple.hpp"
+
+namespace polyhit::polygon {
+
+struct FanBarycentric {
+  enum Head { nx, ny, nz, k, head_count };
+  // vertex i, and 1 / D(V_0 V_i V_{i+1}) for the fan triangle i-1 (0 where degenerate)
+  enum Slot { vx, vy, vz, inv_area, slot_count };
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = true;
+
+  static int pack(const Geometry& g, float* head, float* slots) {
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k};
+    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    const std::size_t n = g.vertices.size();
+    const Vec3& a = g.vertices[0];
+    for (std::size_t i = 0; i <= n; ++i) {
+      const Vec3& b = g.vertices[i % n];
+      const Vec3& c = g.vertices[(i + 1) % n];
+      const float e1[3] = {b.x - a.x, b.y - a.y, b.z - a.z}, e2[3] = {c.x - a.x, c.y - a.y, c.z - a.z};
+      const float area = g.normal[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + g.normal[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
+                         g.normal[2] * (e1[0] * e2[1] - e1[1] * e2[0]);
+      float* s = slots + i * slot_count;
+      s[vx] = b.x, s[vy] = b.y, s[vz] = b.z;
+      s[inv_area] = area != 0.f ? 1.f / area : 0.f;
+    }
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    using I = typename simd::lanes<Arch>::I;
+    const auto& r = rd.ray;
+    const F zero(0.f);
+    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    hit.t = t;
+    hit.U = hit.V = zero;
+    hit.den = F(1.f);
+    hit.fan = I(0);
+    if (simd::none(valid)) return valid;
+
+    const F p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
+    const F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};
+    F b[3] = {prim.slot(1, vx) - p[0], prim.slot(1, vy) - p[1], prim.slot(1, vz) - p[2]};
+    F area_ab = simd::triple<Arch>(n, a, b);  // n.((A-P) x (B-P)), 2 D(ABP) up to |n|
+    M found = M(false);
+    for (int f = 0; f + 2 <= prim.max_count(); ++f) {
+      const F c[3] = {prim.slot(f + 2, vx) - p[0], prim.slot(f + 2, vy) - p[1], prim.slot(f + 2, vz) - p[2]};
+      const F area_bc = simd::triple<Arch>(n, b, c);
+      const F area_ca = simd::triple<Arch>(n, c, a);
+      const F inv = prim.slot(f + 1, inv_area);
+      const F l1 = area_bc * inv, l2 = area_ca * inv, l3 = area_ab * inv;
+      const M here = prim.live(f + 2) & !found & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) &
+                     (l1 + l2 + l3 <= F(2.f));
+      hit.U = simd::select(here, l2, hit.U);
+      hit.V = simd::select(here, l3, hit.V);
+      hit.fan = simd::select_int(here, I(f), hit.fan);
+      found = found | here;
+      // the next fan triangle's D(A, B', P) is this one's -D(A, P, C) = D(C, A, P) negated: exact
+      area_ab = -area_ca;
+      b[0] = c[0], b[1] = c[1], b[2] = c[2];
+    }
+    return valid & found;
+  }
+};
+
+}  // namespace polyhit::polygon

@@ -1,0 +1,31 @@
+// polyhit/polygon/geometry.hpp: what the soup knows about one polygon before any test
+// packs it: its vertices, its plane and its 2D projection.
+//
+// The plane is the Newell normal n (twice the vector area, computed in double) through
+// the vertex centroid c: n.x = k with k = n.c. A polygon with n = 0 (zero area) is
+// kept and never hit. The projection drops the dominant axis of n and keeps
+// (axis+1, axis+2) mod 3, so its 2D area has the sign of n[axis].
+#pragma once
+
+#include <span>
+
+#include "polyhit/types.hpp"
+
+namespace polyhit::polygon {
+
+struct Geometry {
+  std::span<const Vec3> vertices;  // n >= 3, in order, without repeating the first
+  float normal[3];
+  float k;
+  float normal_length;  // |n|
+  int axis;             // dropped by the 2D projection
+  bool counter_clockwise;  // in the 2D projection
+};
+
+// The projected coordinates of v: (v[axis+1], v[axis+2]).
+inline void project(const Vec3& v, int axis, float& x, float& y) {
+  x = component(v, (axis + 1) % 3);
+  y = component(v, (axis + 2) % 3);
+}
+
+}  // namespace polyhit::polygon

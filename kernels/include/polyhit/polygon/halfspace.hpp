@@ -1,0 +1,99 @@
+// polyhit/polygon/halfspace.hpp: the lecture's method 3 on a convex polygon. After the
+// ray-plane step, project onto the plane of the normal's two largest axes; P is inside
+// when it is on the inner side of every edge, E_i(P) = (V_{i+1} - V_i) x (P - V_i) >= 0
+// with the edges oriented counter-clockwise.
+//
+// The barycentric combination comes from the fan from V_0: with the diagonals
+// D_i(P) = (V_i - V_0) x (P - V_0), P lies in fan triangle f = (V_0, V_{f+1}, V_{f+2}) at
+// the first f with D_{f+2} < 0 (or the last one), and there
+//   u = -D_{f+2} / s,  v = D_{f+1} / s,  s = E_{f+1} + D_{f+1} - D_{f+2}.
+// Convex polygons only: the soup refuses others when this test is prepared.
+#pragma once
+
+#include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/plane.hpp"
+
+namespace polyhit::polygon {
+
+struct Halfspace {
+  enum Head { nx, ny, nz, k, v0x, v0y, head_count };
+  // vertex i, edge i (V_{i+1} - V_i) and diagonal i (V_i - V_0); edges and diagonals
+  // are negated for clockwise polygons (exact), so that inside is E >= 0 either way
+  enum Slot { vx, vy, ex, ey, dx, dy, slot_count };
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = true;
+  static constexpr bool reports_fan = true;
+
+  static int pack(const Geometry& g, float* head, float* slots) {
+    const std::size_t n = g.vertices.size();
+    float x0, y0;
+    project(g.vertices[0], g.axis, x0, y0);
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k, x0, y0};
+    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    const float sign = g.counter_clockwise ? 1.f : -1.f;
+    for (std::size_t i = 0; i <= n; ++i) {
+      float ax, ay, bx, by;
+      project(g.vertices[i % n], g.axis, ax, ay);
+      project(g.vertices[(i + 1) % n], g.axis, bx, by);
+      float* s = slots + i * slot_count;
+      s[vx] = ax, s[vy] = ay;
+      s[ex] = sign * (bx - ax), s[ey] = sign * (by - ay);
+      s[dx] = sign * (ax - x0), s[dy] = sign * (ay - y0);
+    }
+    return g.axis;
+  }
+
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int axis, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    using I = typename simd::lanes<Arch>::I;
+    const auto& r = rd.ray;
+    const F zero(0.f);
+    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    hit.t = t;
+    hit.U = hit.V = zero;
+    hit.den = F(1.f);
+    hit.fan = I(0);
+    if (simd::none(valid)) return valid;
+
+    // project the hit point
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    const F px = r.o[i] + t * r.d[i];
+    const F py = r.o[j] + t * r.d[j];
+    const F qx = px - prim(v0x), qy = py - prim(v0y);
+
+    // edge e runs from vertex e to e+1; the fan triangle e-1 is (V_0, V_e, V_{e+1})
+    M inside = valid;
+    M found = M(false);
+    F d_prev = zero;  // D_e
+    for (int e = 0; e < prim.max_count(); ++e) {
+      const M live = prim.live(e);
+      const F E = prim.slot(e, ex) * (py - prim.slot(e, vy)) - prim.slot(e, ey) * (px - prim.slot(e, vx));
+      inside = inside & ((E >= zero) | !live);
+      const F d_next = prim.slot(e + 1, dx) * qy - prim.slot(e + 1, dy) * qx;  // D_{e+1}
+      if (e >= 1) {
+        // fan triangle e-1 exists while e+1 < n; P is in it when D_{e+1} < 0, or when it is the last
+        const M here = prim.live(e + 1) & !found & ((d_next < zero) | !prim.live(e + 2));
+        hit.U = simd::select(here, -d_next, hit.U);
+        hit.V = simd::select(here, d_prev, hit.V);
+        hit.den = simd::select(here, E + d_prev - d_next, hit.den);
+        hit.fan = simd::select_int(here, I(e - 1), hit.fan);
+        found = found | here;
+      }
+      d_prev = d_next;
+    }
+    return inside & (hit.den > zero) & (hit.den <= F(simd::max_float));
+  }
+};
+
+}  // namespace polyhit::polygon

@@ -1,0 +1,67 @@
+// polyhit/polygon/winding_angle.hpp: the lecture's method 1. After the ray-plane step,
+// sum the signed angles the edges subtend at the hit point P, in 3D:
+//   theta_i = atan2(n.(a_i x a_{i+1}), |n| a_i.a_{i+1}),   a_i = V_i - P.
+// The sum is 2 pi times the winding number (nonzero rule: inside when |sum| >= pi).
+// It says only whether P is inside; u = v = 0.
+#pragma once
+
+#include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/atan2.hpp"
+#include "polyhit/simd/plane.hpp"
+
+namespace polyhit::polygon {
+
+struct WindingAngle {
+  enum Head { nx, ny, nz, k, nlen, head_count };
+  enum Slot { vx, vy, vz, slot_count };  // vertex i; slot n repeats vertex 0
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = false;
+
+  static int pack(const Geometry& g, float* head, float* slots) {
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k, g.normal_length};
+    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    const std::size_t n = g.vertices.size();
+    for (std::size_t i = 0; i <= n; ++i) {
+      const Vec3& v = g.vertices[i % n];
+      slots[i * slot_count + vx] = v.x, slots[i * slot_count + vy] = v.y, slots[i * slot_count + vz] = v.z;
+    }
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    const auto& r = rd.ray;
+    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    hit.t = t;
+    hit.U = hit.V = F(0.f);
+    hit.den = F(1.f);
+    if (simd::none(valid)) return valid;
+
+    const F p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
+    const F len = prim(nlen);
+    F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};
+    F sum(0.f);
+    for (int i = 0; i < prim.max_count(); ++i) {
+      const F b[3] = {prim.slot(i + 1, vx) - p[0], prim.slot(i + 1, vy) - p[1], prim.slot(i + 1, vz) - p[2]};
+      const F sine = n[0] * (a[1] * b[2] - a[2] * b[1]) + n[1] * (a[2] * b[0] - a[0] * b[2]) +
+                     n[2] * (a[0] * b[1] - a[1] * b[0]);
+      const F cosine = len * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+      sum = sum + simd::select(prim.live(i), simd::atan2<Arch>(sine, cosine), F(0.f));
+      a[0] = b[0], a[1] = b[1], a[2] = b[2];
+    }
+    return valid & (simd::abs(sum) >= F(3.14159265f));
+  }
+};
+
+}  // namespace polyhit::polygon

@@ -1,0 +1,72 @@
+// polyhit/polygon_soup.hpp: a flat soup of planar polygons with any number of vertices.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "polyhit/tests.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit {
+
+namespace detail {
+struct Prepared;
+struct SoupCache;
+}  // namespace detail
+
+// Default planarity tolerance: a vertex may lie at most this fraction of the polygon's
+// bounding-box diagonal off its plane.
+inline constexpr float default_planarity_tolerance = 1e-3f;
+
+// Face f has the vertices positions[indices[offsets[f]]] ... positions[indices[offsets[f+1]-1]],
+// in order; offsets has one more element than there are faces and starts at 0.
+//
+// The plane of a polygon is its Newell normal n (computed in double, then rounded)
+// through the vertex centroid c: n.x = n.c. The constructor throws polyhit::Error naming
+// the face when a face has fewer than 3 vertices, an index is out of range, the offsets
+// do not increase, or a vertex lies off the plane by more than planarity_tolerance times
+// the face's bounding-box diagonal; and naming the vertex when a coordinate is not finite.
+// Polygons of zero area are kept and never hit.
+//
+// halfspace and fan_barycentric need convex polygons: preparing either (explicitly or
+// on the first query) throws polyhit::Error naming the first non-convex face.
+class PolygonSoup {
+ public:
+  PolygonSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
+              std::span<const std::uint32_t> indices, float planarity_tolerance = default_planarity_tolerance);
+  ~PolygonSoup();
+  PolygonSoup(PolygonSoup&&) noexcept;
+  PolygonSoup& operator=(PolygonSoup&&) noexcept;
+
+  std::size_t size() const { return offsets_.size() - 1; }
+  std::span<const Vec3> polygon(std::size_t f) const {
+    return {vertices_.data() + offsets_[f], offsets_[f + 1] - offsets_[f]};
+  }
+  Vec3 normal(std::size_t f) const { return planes_[f].normal; }  // the Newell normal
+  float plane_offset(std::size_t f) const { return planes_[f].k;  }  // n.x = k
+  bool is_convex(std::size_t f) const { return planes_[f].convex; }
+
+  void prepare(PolygonTest test) const;
+  const detail::Prepared& prepared(PolygonTest test) const;  // internal
+
+ private:
+  struct Plane {
+    Vec3 normal;
+    float k;
+    float length;
+    int axis;
+    bool counter_clockwise;
+    bool convex;
+  };
+  std::vector<Vec3> vertices_;
+  std::vector<std::uint32_t> offsets_;
+  std::vector<Plane> planes_;
+  std::unique_ptr<detail::SoupCache> cache_;
+};
+
+// Mean bytes that `test` stores per polygon of this soup, for the ray-packet layout.
+std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test);
+
+}  // namespace polyhit

@@ -1,0 +1,37 @@
+// polyhit/query.hpp: the two queries, closest hit and any hit.
+//
+// Semantics, the same for every test and ISA:
+//  - A hit needs tnear <= t <= tfar. Ties in t go to the lowest primitive index.
+//  - u, v follow Embree: p = (1-u-v) v0 + u v1 + v v2 (for polygons, of fan triangle `fan`).
+//  - Both faces are hit unless cull_backfaces is on; a front face has d.n < 0 for
+//    n = (v1-v0) x (v2-v0) (polygons: the Newell normal).
+//  - Misses, never a crash or NaN output: zero-area primitives; rays parallel to the
+//    plane; zero, NaN or infinite origin or direction components; NaN tnear or tfar;
+//    tnear > tfar. A miss writes prim = no_hit, t = +inf, u = v = 0.
+//  - Results are bit-identical across Isa::scalar, sse4_2, avx2 and avx512 and across
+//    both layouts: no FMA, no approximate reciprocal, one order of operations.
+// Throws polyhit::Error (before touching the output) for mismatched counts, null
+// arrays, an ISA this CPU lacks, or a convex-only test on a non-convex polygon.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "polyhit/options.hpp"
+#include "polyhit/polygon_soup.hpp"
+#include "polyhit/triangle_soup.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit {
+
+void intersect(const TriangleSoup& soup, const RayView& rays, const HitView& hits, const TriangleOptions& options = {});
+void intersect(const PolygonSoup& soup, const RayView& rays, const HitView& hits, const PolygonOptions& options = {});
+
+// Any hit, with an early exit: occluded[i] = 1 when ray i hits something, else 0.
+// This is the collision-detection query: no t, u or v.
+void occluded(const TriangleSoup& soup, const RayView& rays, std::span<std::uint8_t> out,
+              const TriangleOptions& options = {});
+void occluded(const PolygonSoup& soup, const RayView& rays, std::span<std::uint8_t> out,
+              const PolygonOptions& options = {});
+
+}  // namespace polyhit

@@ -1,0 +1,151 @@
+// polyhit/simd/lanes.hpp: the lane types every kernel body is written over.
+//
+// Each method is written once over lanes<Arch>: for an xsimd architecture F is
+// xsimd::batch<float, Arch>; for scalar_arch it is plain float. The same body at
+// width 1 is the scalar path, so scalar and SIMD results agree bit for bit as long
+// as the body uses only IEEE-exact operations (+ - * / and comparisons; no FMA,
+// no approximate reciprocals). The build sets -ffp-contract=off for that reason.
+//
+// Everything here is a template or has internal linkage: an inline function with
+// external linkage, compiled once with AVX-512 flags and once without, could win
+// the ODR merge and run on a CPU without AVX-512.
+#pragma once
+
+#include <cassert>  // xsimd_arch.hpp uses assert without including it
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <xsimd/xsimd.hpp>
+
+namespace polyhit::simd {
+
+// The width-1 "architecture": the scalar path.
+struct scalar_arch {
+  static constexpr const char* name() { return "scalar"; }
+};
+
+template <class Arch>
+struct lanes {
+  using F = xsimd::batch<float, Arch>;
+  using M = xsimd::batch_bool<float, Arch>;
+  using I = xsimd::batch<std::int32_t, Arch>;
+  static constexpr std::size_t width = F::size;
+};
+
+template <>
+struct lanes<scalar_arch> {
+  using F = float;
+  using M = bool;
+  using I = std::int32_t;
+  static constexpr std::size_t width = 1;
+};
+
+inline constexpr float max_float = std::numeric_limits<float>::max();
+inline constexpr float inf = std::numeric_limits<float>::infinity();
+
+// ---- scalar overloads (internal linkage, see above) ----
+namespace {
+[[maybe_unused]] inline float select(bool m, float a, float b) { return m ? a : b; }
+[[maybe_unused]] inline std::int32_t select_int(bool m, std::int32_t a, std::int32_t b) { return m ? a : b; }
+[[maybe_unused]] inline bool any(bool m) { return m; }
+[[maybe_unused]] inline bool all(bool m) { return m; }
+[[maybe_unused]] inline bool none(bool m) { return !m; }
+[[maybe_unused]] inline float abs(float x) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) & 0x7fffffffu); }
+// x with its sign flipped where s has its sign bit set (exact; Embree's signmsk trick).
+[[maybe_unused]] inline float xorsign(float x, float s) {
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) ^ (std::bit_cast<std::uint32_t>(s) & 0x80000000u));
+}
+
+// ---- batch overloads (in the same namespace, so that qualified calls see both) ----
+template <class A>
+inline xsimd::batch<float, A> select(xsimd::batch_bool<float, A> m, xsimd::batch<float, A> a,
+                                     xsimd::batch<float, A> b) {
+  return xsimd::select(m, a, b);
+}
+template <class A>
+inline xsimd::batch<std::int32_t, A> select_int(xsimd::batch_bool<float, A> m, xsimd::batch<std::int32_t, A> a,
+                                                xsimd::batch<std::int32_t, A> b) {
+  return xsimd::select(xsimd::bool_cast(m), a, b);
+}
+template <class A>
+inline bool any(xsimd::batch_bool<float, A> m) { return xsimd::any(m); }
+template <class A>
+inline bool all(xsimd::batch_bool<float, A> m) { return xsimd::all(m); }
+template <class A>
+inline bool none(xsimd::batch_bool<float, A> m) { return xsimd::none(m); }
+template <class A>
+inline xsimd::batch<float, A> abs(xsimd::batch<float, A> x) { return xsimd::abs(x); }
+template <class A>
+inline xsimd::batch<float, A> xorsign(xsimd::batch<float, A> x, xsimd::batch<float, A> s) {
+  return x ^ (s & xsimd::batch<float, A>(-0.0f));
+}
+}  // namespace
+
+// Loads and stores: aligned for batches (all kernel-side buffers are 64-byte aligned).
+template <class Arch>
+inline typename lanes<Arch>::F load_lanes(const float* p) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) return *p;
+  else return xsimd::batch<float, Arch>::load_aligned(p);
+}
+template <class Arch>
+inline void store_lanes(float* p, typename lanes<Arch>::F x) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) *p = x;
+  else x.store_aligned(p);
+}
+template <class Arch>
+inline typename lanes<Arch>::I load_int_lanes(const std::int32_t* p) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) return *p;
+  else return xsimd::batch<std::int32_t, Arch>::load_aligned(p);
+}
+template <class Arch>
+inline void store_int_lanes(std::int32_t* p, typename lanes<Arch>::I x) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) *p = x;
+  else x.store_aligned(p);
+}
+template <class Arch>
+inline typename lanes<Arch>::M load_mask_lanes(const bool* p) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) return *p;
+  else return xsimd::batch_bool<float, Arch>::load_unaligned(p);
+}
+template <class Arch>
+inline void store_mask_lanes(bool* p, typename lanes<Arch>::M m) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) *p = m;
+  else m.store_unaligned(p);
+}
+
+// A ray in lanes. o and d are indexable by axis so that a kernel can pick the
+// components a projection keeps with a packet-uniform index instead of a select.
+template <class Arch>
+struct RayLanes {
+  using F = typename lanes<Arch>::F;
+  F o[3];
+  F d[3];
+  F tnear, tfar;
+};
+
+// What a test hands back for the lanes it accepts: unnormalised barycentrics
+// (u = U / den, v = V / den, divided once per ray in finalize), the ray parameter t,
+// and for polygons the fan triangle.
+template <class Arch>
+struct Candidate {
+  using F = typename lanes<Arch>::F;
+  using I = typename lanes<Arch>::I;
+  F t, U, V, den;
+  I fan;
+};
+
+// Per-lane scalar access, for the rare slow paths (exact fallbacks) that run lane by lane.
+// The same function serves every width, so the slow path is bit-identical everywhere.
+template <class Arch>
+struct LaneArray {
+  static constexpr std::size_t W = lanes<Arch>::width;
+  alignas(64) float v[W];
+  LaneArray() = default;
+  explicit LaneArray(typename lanes<Arch>::F x) { store_lanes<Arch>(v, x); }
+  typename lanes<Arch>::F get() const { return load_lanes<Arch>(v); }
+  float& operator[](std::size_t i) { return v[i]; }
+  float operator[](std::size_t i) const { return v[i]; }
+};
+
+}  // namespace polyhit::simd

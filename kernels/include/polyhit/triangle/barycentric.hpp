@@ -1,0 +1,75 @@
+// polyhit/triangle/barycentric.hpp: the lecture's method 4. Intersect the plane
+// n.x = k, then take barycentric coordinates as ratios of signed areas:
+//   lambda1 = D(PBC)/D(ABC),  lambda2 = D(APC)/D(ABC),  lambda3 = D(ABP)/D(ABC),
+// where D(XYZ) = n.((Y-X) x (Z-X)) / 2 is the area signed by the side of n, and
+// D(ABC) = n.n / 2. The point is inside when all three are >= 0.
+#pragma once
+
+#include <array>
+
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/plane.hpp"
+#include "polyhit/simd/triple.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit::triangle {
+
+struct Barycentric {
+  // Stored per triangle: the vertices, the plane n.x = k with n = (B-A) x (C-A), and 1/(n.n).
+  enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, nx, ny, nz, k, inv_nn, field_count };
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = false;
+
+  static int pack(const std::array<Vec3, 3>& p, float* out) {
+    const float e1[3] = {p[1].x - p[0].x, p[1].y - p[0].y, p[1].z - p[0].z};
+    const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
+    const float n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const float nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const float values[field_count] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z,
+                                       n[0], n[1], n[2], n[0] * p[0].x + n[1] * p[0].y + n[2] * p[0].z,
+                                       nn > 0.f ? 1.f / nn : 0.f};
+    for (int i = 0; i < field_count; ++i) out[i] = values[i];
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    const auto& r = rd.ray;
+    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F zero(0.f);
+
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+
+    // the hit point, relative to each vertex
+    const F p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
+    const F a[3] = {prim(ax) - p[0], prim(ay) - p[1], prim(az) - p[2]};
+    const F b[3] = {prim(bx) - p[0], prim(by) - p[1], prim(bz) - p[2]};
+    const F c[3] = {prim(cx) - p[0], prim(cy) - p[1], prim(cz) - p[2]};
+
+    // signed areas, each n.((Y-P) x (Z-P)), over the full triangle's n.n
+    const F inv = prim(inv_nn);
+    const F l1 = simd::triple<Arch>(n, b, c) * inv;
+    const F l2 = simd::triple<Arch>(n, c, a) * inv;
+    const F l3 = simd::triple<Arch>(n, a, b) * inv;
+    // l1 + l2 + l3 = 1 exactly in real arithmetic; the bound only rejects inf/NaN from overflow
+    valid = valid & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) & (l1 + l2 + l3 <= F(2.f));
+
+    hit.t = t;
+    hit.U = l2;
+    hit.V = l3;
+    hit.den = F(1.f);
+    return valid;
+  }
+};
+
+}  // namespace polyhit::triangle

@@ -1,0 +1,80 @@
+// polyhit/triangle/moller_trumbore.hpp: Moller & Trumbore (1997), "Fast, minimum storage
+// ray/triangle intersection", in the triple-product form with a precomputed normal.
+//
+// With E1 = v0 - v1, E2 = v2 - v0, G = E1 x E2 and C = v0 - o, R = d x C:
+//   den = d . G,   U = E2 . R,   V = E1 . R,   T = C . G,
+// and the hit is u = U/den, v = V/den, t = T/den. This is Cramer's rule on
+// o + t d = (1-u-v) v0 + u v1 + v v2, the same system as the textbook form; only the
+// grouping of the triple products differs. The lecture's ray-plane step is T/den:
+// G is the plane normal (up to sign) and C . G = k - n.o.
+#pragma once
+
+#include <array>
+
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit::triangle {
+
+struct MollerTrumbore {
+  // Stored per triangle: v0, E1, E2, G.
+  enum Field { v0x, v0y, v0z, e1x, e1y, e1z, e2x, e2y, e2z, gx, gy, gz, field_count };
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = false;
+
+  static int pack(const std::array<Vec3, 3>& p, float* out) {
+    const float e1[3] = {p[0].x - p[1].x, p[0].y - p[1].y, p[0].z - p[1].z};
+    const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
+    const float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
+                                       e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                       e1[0] * e2[1] - e1[1] * e2[0]};
+    for (int i = 0; i < field_count; ++i) out[i] = values[i];
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) { return {ray}; }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int /*prim_axis*/, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    const auto& r = rd.ray;
+    const F gx = prim(Field::gx), gy = prim(Field::gy), gz = prim(Field::gz);
+
+    // calculate denominator
+    const F cx = prim(v0x) - r.o[0], cy = prim(v0y) - r.o[1], cz = prim(v0z) - r.o[2];
+    const F rx = r.d[1] * cz - r.d[2] * cy;
+    const F ry = r.d[2] * cx - r.d[0] * cz;
+    const F rz = r.d[0] * cy - r.d[1] * cx;
+    const F den = r.d[0] * gx + r.d[1] * gy + r.d[2] * gz;
+    const F abs_den = simd::abs(den);
+
+    // perform edge tests, with the signs folded so that inside means U, V >= 0
+    const F U = simd::xorsign(prim(e2x) * rx + prim(e2y) * ry + prim(e2z) * rz, den);
+    const F V = simd::xorsign(prim(e1x) * rx + prim(e1y) * ry + prim(e1z) * rz, den);
+    // abs_den <= max_float rejects den = inf/NaN, which would make u, v NaN.
+    valid = valid & (U >= F(0.f)) & (V >= F(0.f)) & (U + V <= abs_den) & (abs_den > F(0.f)) &
+            (abs_den <= F(simd::max_float));
+    // d . G > 0 is a front face (d . n < 0 with n = (v1-v0) x (v2-v0) = -G).
+    if constexpr (Cull) valid = valid & (den > F(0.f));
+
+    // perform depth test (the comparisons are false for NaN)
+    const F T = simd::xorsign(cx * gx + cy * gy + cz * gz, den);
+    const F t = T / abs_den;
+    valid = valid & (t >= r.tnear) & (t <= r.tfar);
+
+    hit.t = t;
+    hit.U = U;
+    hit.V = V;
+    hit.den = abs_den;
+    return valid;
+  }
+};
+
+}  // namespace polyhit::triangle

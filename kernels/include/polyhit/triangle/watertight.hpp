@@ -1,0 +1,137 @@
+// polyhit/triangle/watertight.hpp: Woop, Benthin & Wald (2013), "Watertight Ray/Triangle
+// Intersection", JCGT 2(1), with an exact tie rule for points on edges and vertices.
+//
+// The ray is mapped to the +z axis of a sheared space: translate by -o, permute the axes
+// so that z is the dominant axis of d (swapping x and y when d_z < 0 keeps the winding),
+// then shear x and y by -d_x/d_z and -d_y/d_z. Every vertex is transformed on its own,
+// so a vertex shared by two triangles lands on the same float point for both, and the
+// 2D edge functions U, V, W of a shared edge are exact negatives of each other. With
+// exact signs (simd/exact_edge.hpp) the inside decision is that of the exact
+// arithmetic on those points: no cracks between triangles and no double hits.
+//
+// The driver hands each packet rays of one dominant axis and sign (buckets_rays_by_axis),
+// so the permutation is a packet-uniform index, not a per-lane select.
+#pragma once
+
+#include <array>
+
+#include "polyhit/simd/exact_edge.hpp"
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/ray_axis.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit::triangle {
+
+struct Watertight {
+  // Stored per triangle: the three vertices.
+  enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, field_count };
+  static constexpr bool buckets_rays_by_axis = true;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = false;
+
+  static int pack(const std::array<Vec3, 3>& p, float* out) {
+    const float values[field_count] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
+    for (int i = 0; i < field_count; ++i) out[i] = values[i];
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    using F = typename simd::lanes<Arch>::F;
+    simd::RayLanes<Arch> ray;
+    int kx, ky, kz;
+    F sx, sy, sz;  // shear constants
+  };
+
+  // key: simd::ray_axis_key of the packet's rays
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int key) {
+    using F = typename simd::lanes<Arch>::F;
+    RayData<Arch> rd{ray, 0, 0, key / 2, F(0.f), F(0.f), F(0.f)};
+    rd.kx = (rd.kz + 1) % 3;
+    rd.ky = (rd.kx + 1) % 3;
+    if (key % 2) {  // d[kz] < 0: swap x and y to keep the winding
+      const int k = rd.kx;
+      rd.kx = rd.ky;
+      rd.ky = k;
+    }
+    rd.sx = ray.d[rd.kx] / ray.d[rd.kz];
+    rd.sy = ray.d[rd.ky] / ray.d[rd.kz];
+    rd.sz = F(1.f) / ray.d[rd.kz];
+    return rd;
+  }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int /*prim_axis*/, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    const auto& r = rd.ray;
+
+    // calculate vertices relative to the ray origin, in the permuted axes
+    const F Akx = prim(ax + rd.kx) - r.o[rd.kx], Aky = prim(ax + rd.ky) - r.o[rd.ky], Akz = prim(ax + rd.kz) - r.o[rd.kz];
+    const F Bkx = prim(bx + rd.kx) - r.o[rd.kx], Bky = prim(bx + rd.ky) - r.o[rd.ky], Bkz = prim(bx + rd.kz) - r.o[rd.kz];
+    const F Ckx = prim(cx + rd.kx) - r.o[rd.kx], Cky = prim(cx + rd.ky) - r.o[rd.ky], Ckz = prim(cx + rd.kz) - r.o[rd.kz];
+
+    // perform shear transformation of the vertices
+    F x[3] = {Akx - rd.sx * Akz, Bkx - rd.sx * Bkz, Ckx - rd.sx * Ckz};
+    F y[3] = {Aky - rd.sy * Akz, Bky - rd.sy * Bkz, Cky - rd.sy * Ckz};
+
+    // calculate scaled barycentric coordinates: U for edge B->C, V for C->A, W for A->B
+    F U = x[2] * y[1] - y[2] * x[1];
+    F V = x[0] * y[2] - y[0] * x[2];
+    F W = x[1] * y[0] - y[1] * x[0];
+    const F zero(0.f);
+    M inside = ((U > zero) & (V > zero) & (W > zero)) | ((U < zero) & (V < zero) & (W < zero));
+
+    // a zero edge function needs its exact sign, and maybe the tie rule
+    const M needs_exact = valid & ((U == zero) | (V == zero) | (W == zero));
+    if (simd::any(needs_exact)) resolve_exact<Arch>(needs_exact, x, y, U, V, W, inside);
+
+    // calculate determinant; det > 0 is a front face (see the note in the README)
+    const F det = U + V + W;
+    valid = valid & inside & (det != zero) & (simd::abs(det) <= F(simd::max_float));
+    if constexpr (Cull) valid = valid & (det > zero);
+
+    // calculate scaled z-coordinates of the vertices and the hit distance
+    const F T = U * (rd.sz * Akz) + V * (rd.sz * Bkz) + W * (rd.sz * Ckz);
+    const F t = T / det;
+    valid = valid & (t >= r.tnear) & (t <= r.tfar);
+
+    hit.t = t;
+    hit.U = V;  // u is the weight of v1, whose opposite edge is C->A
+    hit.V = W;
+    hit.den = det;
+    return valid;
+  }
+
+  // Lane by lane: exact signs in double and the tie rule, for the lanes in `which`.
+  template <class Arch>
+  static void resolve_exact(typename simd::lanes<Arch>::M which, const typename simd::lanes<Arch>::F (&x)[3],
+                            const typename simd::lanes<Arch>::F (&y)[3], typename simd::lanes<Arch>::F& U,
+                            typename simd::lanes<Arch>::F& V, typename simd::lanes<Arch>::F& W,
+                            typename simd::lanes<Arch>::M& inside) {
+    constexpr std::size_t Wd = simd::lanes<Arch>::width;
+    bool lane[Wd], in[Wd];
+    simd::store_mask_lanes<Arch>(lane, which);
+    simd::store_mask_lanes<Arch>(in, inside);
+    const simd::LaneArray<Arch> X[3] = {simd::LaneArray<Arch>(x[0]), simd::LaneArray<Arch>(x[1]),
+                                        simd::LaneArray<Arch>(x[2])};
+    const simd::LaneArray<Arch> Y[3] = {simd::LaneArray<Arch>(y[0]), simd::LaneArray<Arch>(y[1]),
+                                        simd::LaneArray<Arch>(y[2])};
+    simd::LaneArray<Arch> u(U), v(V), w(W);
+    for (std::size_t i = 0; i < Wd; ++i) {
+      if (!lane[i]) continue;
+      const int su = simd::exact_edge_sign(X[1][i], Y[1][i], X[2][i], Y[2][i], u[i]);
+      const int sv = simd::exact_edge_sign(X[2][i], Y[2][i], X[0][i], Y[0][i], v[i]);
+      const int sw = simd::exact_edge_sign(X[0][i], Y[0][i], X[1][i], Y[1][i], w[i]);
+      in[i] = su != 0 && su == sv && sv == sw;
+    }
+    U = u.get();
+    V = v.get();
+    W = w.get();
+    inside = simd::load_mask_lanes<Arch>(in);
+  }
+};
+
+}  // namespace polyhit::triangle

@@ -1,0 +1,52 @@
+// polyhit/triangle_soup.hpp: a flat soup of triangles, the whole scene model.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "polyhit/tests.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit {
+
+namespace detail {
+struct Prepared;
+struct SoupCache;
+}  // namespace detail
+
+// Triangle i is (positions[indices[3i]], positions[indices[3i+1]], positions[indices[3i+2]]).
+// The constructor copies and checks the input: an index count that is not a multiple of
+// 3, an index out of range, or a non-finite coordinate throws polyhit::Error naming the
+// triangle or vertex. Zero-area triangles are kept and are never hit.
+//
+// Each test precomputes what it needs once, on first use or in prepare(); that is
+// thread-safe, and afterwards the soup is read-only, so any number of threads may
+// query it at once.
+class TriangleSoup {
+ public:
+  TriangleSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> indices);
+  ~TriangleSoup();
+  TriangleSoup(TriangleSoup&&) noexcept;
+  TriangleSoup& operator=(TriangleSoup&&) noexcept;
+
+  std::size_t size() const { return corners_.size(); }
+  const std::array<Vec3, 3>& triangle(std::size_t i) const { return corners_[i]; }
+
+  // Precompute `test`'s data now rather than on the first query.
+  void prepare(TriangleTest test) const;
+
+  const detail::Prepared& prepared(TriangleTest test) const;  // internal
+
+ private:
+  std::vector<std::array<Vec3, 3>> corners_;
+  std::unique_ptr<detail::SoupCache> cache_;
+};
+
+// Bytes that `test` stores per triangle for the ray-packet layout (the SoA copy for
+// primitive lanes holds the same fields, padded to blocks of 16).
+std::size_t bytes_per_primitive(TriangleTest test);
+
+}  // namespace polyhit

@@ -1,0 +1,82 @@
+#include "polyhit/isa.hpp"
+
+#include <cassert>
+#include <cstdlib>
+#include <string>
+#include <xsimd/xsimd.hpp>
+
+#include "polyhit/types.hpp"
+
+namespace polyhit {
+
+std::string_view to_string(Isa isa) {
+  switch (isa) {
+    case Isa::scalar: return "scalar";
+    case Isa::sse4_2: return "sse4_2";
+    case Isa::avx2: return "avx2";
+    case Isa::avx512: return "avx512";
+    case Isa::best: return "best";
+  }
+  return "?";
+}
+
+std::optional<Isa> parse_isa(std::string_view name) {
+  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512, Isa::best})
+    if (name == to_string(isa)) return isa;
+  return std::nullopt;
+}
+
+namespace {
+// The same conditions under which xsimd 8.1 counts each arch as available.
+Isa cpu_best() {
+  const auto a = xsimd::available_architectures();
+  if (a.avx512bw && a.avx512dq && a.avx512cd && a.avx512f) return Isa::avx512;
+  if (a.fma3_avx2) return Isa::avx2;
+  if (a.sse4_2) return Isa::sse4_2;
+  return Isa::scalar;
+}
+int rank(Isa isa) { return static_cast<int>(isa); }
+}  // namespace
+
+int lane_count(Isa isa) {
+  switch (isa) {
+    case Isa::scalar: return 1;
+    case Isa::sse4_2: return 4;
+    case Isa::avx2: return 8;
+    case Isa::avx512: return 16;
+    case Isa::best: return lane_count(best_isa());
+  }
+  return 1;
+}
+
+bool is_supported(Isa isa) { return isa == Isa::best || rank(isa) <= rank(cpu_best()); }
+
+std::vector<Isa> supported_isas() {
+  std::vector<Isa> out;
+  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512})
+    if (is_supported(isa)) out.push_back(isa);
+  return out;
+}
+
+Isa best_isa() {
+  if (const char* env = std::getenv("POLYHIT_ISA"); env && *env) {
+    const auto isa = parse_isa(env);
+    if (!isa) throw Error(std::string("POLYHIT_ISA=") + env + ": unknown ISA (scalar, sse4_2, avx2, avx512, best)");
+    if (*isa != Isa::best) {
+      if (!is_supported(*isa))
+        throw Error(std::string("POLYHIT_ISA=") + env + ": this CPU does not support " + std::string(to_string(*isa)));
+      return *isa;
+    }
+  }
+  return cpu_best();
+}
+
+Isa resolve_isa(Isa requested) {
+  if (requested == Isa::best) return best_isa();
+  if (!is_supported(requested))
+    throw Error("ISA " + std::string(to_string(requested)) + " is not supported by this CPU (best: " +
+                std::string(to_string(cpu_best())) + ")");
+  return requested;
+}
+
+}  // namespace polyhit

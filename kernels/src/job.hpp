@@ -1,0 +1,41 @@
+// job.hpp (internal): one query, as handed from the public API to an ISA's kernels.
+#pragma once
+
+#include <cstdint>
+
+#include "polyhit/types.hpp"
+
+namespace polyhit::detail {
+
+struct Prepared;
+
+enum class PrimKind { triangles, polygons };
+
+struct Job {
+  PrimKind kind;
+  int test;          // a TriangleTest or PolygonTest, as int
+  bool cull;
+  bool any_hit;      // occluded() rather than intersect()
+  bool prim_lanes;   // Layout::primitive_lanes rather than ray_packets
+  const Prepared* prims;
+  RayView rays;
+  HitView hits;               // intersect()
+  std::uint8_t* occluded;     // occluded()
+};
+
+// Run a job with the kernels of one architecture. The per-ISA translation units
+// (generated from instantiate.cpp.in, one per ISA and kind) hold the only explicit
+// instantiations; everyone else sees these declarations, so an AVX-512 body is never
+// inlined into code that runs on a CPU without AVX-512.
+template <class Arch>
+void run_triangles(const Job& job);
+template <class Arch>
+void run_polygons(const Job& job);
+
+// The functor xsimd::dispatch calls (and the forced-ISA path calls directly).
+struct RunKernels {
+  template <class Arch>
+  void operator()(Arch, const Job& job) const;
+};
+
+}  // namespace polyhit::detail

@@ -1,0 +1,178 @@
+#include "polyhit/polygon_soup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "polyhit/polygon/crossing.hpp"
+#include "polyhit/polygon/fan_barycentric.hpp"
+#include "polyhit/polygon/halfspace.hpp"
+#include "polyhit/polygon/winding.hpp"
+#include "polyhit/polygon/winding_angle.hpp"
+#include "convexity.hpp"
+#include "prepared.hpp"
+
+namespace polyhit {
+
+namespace {
+
+std::string face_name(std::size_t f) { return "face " + std::to_string(f); }
+
+bool projected_convex(std::span<const Vec3> poly, int axis) {
+  std::vector<double> x, y;
+  for (const Vec3& v : poly) {
+    float px, py;
+    polygon::project(v, axis, px, py);
+    x.push_back(px), y.push_back(py);
+  }
+  return detail::is_convex_2d(std::move(x), std::move(y));
+}
+
+template <class Method>
+void pack_all(std::span<const polygon::Geometry> geometry, detail::Prepared& out) {
+  out.head_floats = Method::head_count;
+  out.slot_floats = Method::slot_count;
+  out.prims = geometry.size();
+  out.uses_key = Method::groups_prims_by_axis;
+  out.head.resize(geometry.size() * Method::head_count);
+  out.key.resize(geometry.size());
+  out.count.resize(geometry.size());
+  out.slot_offset.resize(geometry.size());
+  std::size_t slots = 0;
+  for (std::size_t f = 0; f < geometry.size(); ++f) {
+    out.slot_offset[f] = slots;
+    out.count[f] = static_cast<std::int32_t>(geometry[f].vertices.size());
+    slots += (geometry[f].vertices.size() + 1) * Method::slot_count;
+  }
+  out.slots.resize(slots);
+  for (std::size_t f = 0; f < geometry.size(); ++f)
+    out.key[f] = static_cast<std::int8_t>(
+        Method::pack(geometry[f], out.head.data() + f * Method::head_count, out.slots.data() + out.slot_offset[f]));
+}
+
+template <class Method>
+std::size_t bytes_of(const PolygonSoup& soup) {
+  if (soup.size() == 0) return 0;
+  std::size_t vertices = 0;
+  for (std::size_t f = 0; f < soup.size(); ++f) vertices += soup.polygon(f).size();
+  const std::size_t per_face = Method::head_count * sizeof(float) + sizeof(std::int32_t) /* count */ +
+                               sizeof(std::size_t) /* slot offset */ +
+                               (Method::groups_prims_by_axis ? sizeof(std::int8_t) : 0);
+  const std::size_t slot_bytes = (vertices + soup.size()) * Method::slot_count * sizeof(float);
+  return (per_face * soup.size() + slot_bytes + soup.size() / 2) / soup.size();
+}
+
+}  // namespace
+
+PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
+                         std::span<const std::uint32_t> indices, float planarity_tolerance)
+    : cache_(std::make_unique<detail::SoupCache>()) {
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const Vec3& p = positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error("vertex " + std::to_string(v) + ": coordinate is not finite");
+  }
+  if (offsets.empty() || offsets[0] != 0) throw Error("offsets must start with 0");
+  if (offsets.back() != indices.size())
+    throw Error("offsets end at " + std::to_string(offsets.back()) + " but there are " +
+                std::to_string(indices.size()) + " indices");
+  offsets_.assign(offsets.begin(), offsets.end());
+  vertices_.reserve(indices.size());
+  for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
+    if (offsets[f + 1] < offsets[f]) throw Error(face_name(f) + ": offsets decrease");
+    const std::size_t n = offsets[f + 1] - offsets[f];
+    if (n < 3) throw Error(face_name(f) + ": has " + std::to_string(n) + " vertices; a polygon needs at least 3");
+    for (std::size_t i = offsets[f]; i < offsets[f + 1]; ++i) {
+      if (indices[i] >= positions.size())
+        throw Error(face_name(f) + ": vertex index " + std::to_string(indices[i]) + " is out of range (the soup has " +
+                    std::to_string(positions.size()) + " positions)");
+      vertices_.push_back(positions[indices[i]]);
+    }
+  }
+
+  planes_.reserve(size());
+  for (std::size_t f = 0; f < size(); ++f) {
+    const auto poly = polygon(f);
+    const std::size_t n = poly.size();
+    // Newell's normal and the centroid, in double
+    double nrm[3] = {0, 0, 0}, c[3] = {0, 0, 0}, lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = component(poly[0], a);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& p = poly[i];
+      const Vec3& q = poly[(i + 1) % n];
+      nrm[0] += (double(p.y) - q.y) * (double(p.z) + q.z);
+      nrm[1] += (double(p.z) - q.z) * (double(p.x) + q.x);
+      nrm[2] += (double(p.x) - q.x) * (double(p.y) + q.y);
+      for (int a = 0; a < 3; ++a) {
+        const double v = component(p, a);
+        c[a] += v / n;
+        lo[a] = std::min(lo[a], v), hi[a] = std::max(hi[a], v);
+      }
+    }
+    const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    if (length > 0) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double off = (nrm[0] * (poly[i].x - c[0]) + nrm[1] * (poly[i].y - c[1]) + nrm[2] * (poly[i].z - c[2])) / length;
+        if (std::abs(off) > double(planarity_tolerance) * diagonal)
+          throw Error(face_name(f) + ": not planar: vertex " + std::to_string(i) + " is " + std::to_string(std::abs(off)) +
+                      " off the plane, beyond the tolerance " + std::to_string(planarity_tolerance) +
+                      " x the face's diagonal " + std::to_string(diagonal));
+      }
+    }
+    Plane pl;
+    pl.normal = {float(nrm[0]), float(nrm[1]), float(nrm[2])};
+    pl.k = float(nrm[0] * c[0] + nrm[1] * c[1] + nrm[2] * c[2]);
+    pl.length = float(length);
+    pl.axis = dominant_axis(pl.normal.x, pl.normal.y, pl.normal.z);
+    pl.counter_clockwise = component(pl.normal, pl.axis) >= 0.f;
+    pl.convex = projected_convex(poly, pl.axis);
+    planes_.push_back(pl);
+  }
+}
+
+PolygonSoup::~PolygonSoup() = default;
+PolygonSoup::PolygonSoup(PolygonSoup&&) noexcept = default;
+PolygonSoup& PolygonSoup::operator=(PolygonSoup&&) noexcept = default;
+
+const detail::Prepared& PolygonSoup::prepared(PolygonTest test) const {
+  const int slot = static_cast<int>(test);
+  detail::Prepared& out = cache_->prepared[slot];
+  std::call_once(cache_->once[slot], [&] {
+    if (needs_convex(test))
+      for (std::size_t f = 0; f < size(); ++f)
+        if (!planes_[f].convex)
+          throw Error(face_name(f) + ": not convex, and the " + std::string(to_string(test)) +
+                      " test needs convex polygons (use winding or crossing)");
+    std::vector<polygon::Geometry> geometry;
+    geometry.reserve(size());
+    for (std::size_t f = 0; f < size(); ++f) {
+      const Plane& p = planes_[f];
+      geometry.push_back({polygon(f), {p.normal.x, p.normal.y, p.normal.z}, p.k, p.length, p.axis, p.counter_clockwise});
+    }
+    switch (test) {
+      case PolygonTest::winding_angle: pack_all<polygon::WindingAngle>(geometry, out); break;
+      case PolygonTest::winding: pack_all<polygon::Winding>(geometry, out); break;
+      case PolygonTest::crossing: pack_all<polygon::Crossing>(geometry, out); break;
+      case PolygonTest::halfspace: pack_all<polygon::Halfspace>(geometry, out); break;
+      case PolygonTest::fan_barycentric: pack_all<polygon::FanBarycentric>(geometry, out); break;
+    }
+  });
+  return out;
+}
+
+void PolygonSoup::prepare(PolygonTest test) const { (void)prepared(test); }
+
+std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test) {
+  switch (test) {
+    case PolygonTest::winding_angle: return bytes_of<polygon::WindingAngle>(soup);
+    case PolygonTest::winding: return bytes_of<polygon::Winding>(soup);
+    case PolygonTest::crossing: return bytes_of<polygon::Crossing>(soup);
+    case PolygonTest::halfspace: return bytes_of<polygon::Halfspace>(soup);
+    case PolygonTest::fan_barycentric: return bytes_of<polygon::FanBarycentric>(soup);
+  }
+  return 0;
+}
+
+}  // namespace polyhit

@@ -1,0 +1,75 @@
+// prepared.hpp (internal): one test's precomputed data over one soup, in both layouts.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <new>
+#include <vector>
+
+namespace polyhit::detail {
+
+template <class T, std::size_t Align = 64>
+struct AlignedAllocator {
+  using value_type = T;
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U, Align>&) {}
+  template <class U>
+  struct rebind {
+    using other = AlignedAllocator<U, Align>;
+  };
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(Align))); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(Align)); }
+  bool operator==(const AlignedAllocator&) const { return true; }
+};
+template <class T>
+using aligned_vector = std::vector<T, AlignedAllocator<T>>;
+
+// Primitive-lane blocks hold this many primitives; a narrower ISA walks a block in
+// sub-blocks of its width. 16 is the widest (AVX-512) and every width divides it.
+inline constexpr int block_lanes = 16;
+
+// The SoA copy for Layout::primitive_lanes. Primitives are sorted by (key, vertex
+// count) so that each block has one key (the projection axis, for the tests that
+// group by it) and its lanes run loops of similar length; padding lanes have prim -1.
+struct Blocks {
+  struct Block {
+    int key;
+    int max_count;           // the longest polygon's vertex count (0 for triangles)
+    std::size_t head;        // offset in `head`: head_floats * 16 floats
+    std::size_t slots;       // offset in `slots`: (max_count + 1) * slot_floats * 16 floats
+  };
+  std::vector<Block> blocks;
+  aligned_vector<float> head;
+  aligned_vector<float> slots;
+  aligned_vector<std::int32_t> prim;   // 16 per block
+  aligned_vector<std::int32_t> count;  // 16 per block
+};
+
+struct Prepared {
+  int head_floats = 0;  // fixed fields per primitive
+  int slot_floats = 0;  // fields per vertex slot (polygons); a polygon of n vertices has n + 1 slots
+  std::size_t prims = 0;
+  aligned_vector<float> head;             // prims * head_floats
+  std::vector<std::int8_t> key;           // per primitive (projection axis, or 0)
+  std::vector<std::int32_t> count;        // per primitive vertex count (0 for triangles)
+  std::vector<std::size_t> slot_offset;   // per primitive, in floats
+  aligned_vector<float> slots;
+  bool uses_key = false;
+
+  const Blocks& blocks() const;           // built once, on first use
+
+ private:
+  mutable std::once_flag blocks_once_;
+  mutable Blocks blocks_;
+};
+
+// Per-soup cache of prepared tests, filled once per test.
+struct SoupCache {
+  static constexpr int max_tests = 8;
+  std::once_flag once[max_tests];
+  Prepared prepared[max_tests];
+};
+
+}  // namespace polyhit::detail

@@ -1,0 +1,50 @@
+#include "polyhit/tests.hpp"
+
+#include "polyhit/options.hpp"
+
+namespace polyhit {
+
+std::string_view to_string(TriangleTest test) {
+  switch (test) {
+    case TriangleTest::barycentric: return "barycentric";
+    case TriangleTest::halfspace: return "halfspace";
+    case TriangleTest::moller_trumbore: return "moller_trumbore";
+    case TriangleTest::watertight: return "watertight";
+  }
+  return "?";
+}
+
+std::string_view to_string(PolygonTest test) {
+  switch (test) {
+    case PolygonTest::winding_angle: return "winding_angle";
+    case PolygonTest::winding: return "winding";
+    case PolygonTest::crossing: return "crossing";
+    case PolygonTest::halfspace: return "halfspace";
+    case PolygonTest::fan_barycentric: return "fan_barycentric";
+  }
+  return "?";
+}
+
+template <>
+std::optional<TriangleTest> parse_test<TriangleTest>(std::string_view name) {
+  for (TriangleTest t : all_triangle_tests)
+    if (to_string(t) == name) return t;
+  return std::nullopt;
+}
+
+template <>
+std::optional<PolygonTest> parse_test<PolygonTest>(std::string_view name) {
+  for (PolygonTest t : all_polygon_tests)
+    if (to_string(t) == name) return t;
+  return std::nullopt;
+}
+
+Layout choose_layout(Layout requested, std::size_t ray_count, std::size_t prim_count, int lanes) {
+  if (requested != Layout::automatic) return requested;
+  // Fewer rays than lanes would leave packet lanes empty; with enough primitives to fill
+  // a block, put the primitives in the lanes instead.
+  const auto w = static_cast<std::size_t>(lanes);
+  return ray_count < w && prim_count >= w ? Layout::primitive_lanes : Layout::ray_packets;
+}
+
+}  // namespace polyhit

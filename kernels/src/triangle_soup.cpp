@@ -1,0 +1,88 @@
+#include "polyhit/triangle_soup.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "polyhit/triangle/barycentric.hpp"
+#include "polyhit/triangle/halfspace.hpp"
+#include "polyhit/triangle/moller_trumbore.hpp"
+#include "polyhit/triangle/watertight.hpp"
+#include "prepared.hpp"
+
+namespace polyhit {
+
+namespace {
+
+template <class Method>
+void pack_all(const std::vector<std::array<Vec3, 3>>& corners, detail::Prepared& out) {
+  out.head_floats = Method::field_count;
+  out.slot_floats = 0;
+  out.prims = corners.size();
+  out.uses_key = Method::groups_prims_by_axis;
+  out.head.resize(corners.size() * Method::field_count);
+  out.key.resize(corners.size());
+  out.count.assign(corners.size(), 0);
+  out.slot_offset.assign(corners.size(), 0);
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    out.key[i] = static_cast<std::int8_t>(Method::pack(corners[i], out.head.data() + i * Method::field_count));
+  }
+}
+
+template <class Method>
+std::size_t bytes_of() {
+  return Method::field_count * sizeof(float) + (Method::groups_prims_by_axis ? sizeof(std::int8_t) : 0);
+}
+
+}  // namespace
+
+TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> indices)
+    : cache_(std::make_unique<detail::SoupCache>()) {
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const Vec3& p = positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error("vertex " + std::to_string(v) + ": coordinate is not finite");
+  }
+  if (indices.size() % 3 != 0)
+    throw Error("index count " + std::to_string(indices.size()) + " is not a multiple of 3");
+  corners_.resize(indices.size() / 3);
+  for (std::size_t t = 0; t < corners_.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t index = indices[3 * t + c];
+      if (index >= positions.size())
+        throw Error("triangle " + std::to_string(t) + ": vertex index " + std::to_string(index) +
+                    " is out of range (the soup has " + std::to_string(positions.size()) + " positions)");
+      corners_[t][c] = positions[index];
+    }
+}
+
+TriangleSoup::~TriangleSoup() = default;
+TriangleSoup::TriangleSoup(TriangleSoup&&) noexcept = default;
+TriangleSoup& TriangleSoup::operator=(TriangleSoup&&) noexcept = default;
+
+const detail::Prepared& TriangleSoup::prepared(TriangleTest test) const {
+  const int slot = static_cast<int>(test);
+  detail::Prepared& out = cache_->prepared[slot];
+  std::call_once(cache_->once[slot], [&] {
+    switch (test) {
+      case TriangleTest::barycentric: pack_all<triangle::Barycentric>(corners_, out); break;
+      case TriangleTest::halfspace: pack_all<triangle::Halfspace>(corners_, out); break;
+      case TriangleTest::moller_trumbore: pack_all<triangle::MollerTrumbore>(corners_, out); break;
+      case TriangleTest::watertight: pack_all<triangle::Watertight>(corners_, out); break;
+    }
+  });
+  return out;
+}
+
+void TriangleSoup::prepare(TriangleTest test) const { (void)prepared(test); }
+
+std::size_t bytes_per_primitive(TriangleTest test) {
+  switch (test) {
+    case TriangleTest::barycentric: return bytes_of<triangle::Barycentric>();
+    case TriangleTest::halfspace: return bytes_of<triangle::Halfspace>();
+    case TriangleTest::moller_trumbore: return bytes_of<triangle::MollerTrumbore>();
+    case TriangleTest::watertight: return bytes_of<triangle::Watertight>();
+  }
+  return 0;
+}
+
+}  // namespace polyhit

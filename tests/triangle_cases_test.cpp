@@ -1,0 +1,179 @@
+// Hand-computed cases for every triangle test, on every ISA this CPU has.
+//
+// The triangle is A = (0,0,0), B = (1,0,0), C = (0,1,0), with n = (B-A) x (C-A) = +z.
+// A ray from (x, y, 1) along -z meets it at t = 1 with u = x, v = y (front face).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "support/rays.hpp"
+
+namespace polyhit::testing {
+namespace {
+
+const std::vector<Vec3> unit_triangle = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+
+struct Param {
+  TriangleTest test;
+  Isa isa;
+};
+
+class TriangleCases : public ::testing::TestWithParam<Param> {
+ protected:
+  void SetUp() override {
+    if (!is_supported(GetParam().isa)) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam().isa);
+  }
+  // Traces one ray against the unit triangle, with both layouts, and checks they agree.
+  Hits one(Vec3 o, Vec3 d, float tn = 0.f, float tf = inf, bool cull = false,
+           const std::vector<Vec3>& tri = unit_triangle) {
+    const TriangleSoup soup = make_triangles(tri);
+    Rays rays;
+    rays.add(o, d, tn, tf);
+    Hits a = trace(soup, rays, GetParam().test, GetParam().isa, cull, Layout::ray_packets);
+    Hits b = trace(soup, rays, GetParam().test, GetParam().isa, cull, Layout::primitive_lanes);
+    EXPECT_EQ(a.prim[0], b.prim[0]);
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(a.t[0]), std::bit_cast<std::uint32_t>(b.t[0]));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(a.u[0]), std::bit_cast<std::uint32_t>(b.u[0]));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(a.v[0]), std::bit_cast<std::uint32_t>(b.v[0]));
+    return a;
+  }
+  void expect_hit(const Hits& h, float t, float u, float v, float tol = 1e-6f) {
+    ASSERT_EQ(h.prim[0], 0u);
+    EXPECT_NEAR(h.t[0], t, tol);
+    EXPECT_NEAR(h.u[0], u, tol);
+    EXPECT_NEAR(h.v[0], v, tol);
+    EXPECT_EQ(h.fan[0], 0u);
+  }
+  void expect_miss(const Hits& h) {
+    EXPECT_EQ(h.prim[0], no_hit);
+    EXPECT_EQ(h.t[0], inf);
+    EXPECT_EQ(h.u[0], 0.f);
+    EXPECT_EQ(h.v[0], 0.f);
+  }
+  bool watertight() const { return GetParam().test == TriangleTest::watertight; }
+};
+
+TEST_P(TriangleCases, CentreIsHitAtTheBarycentre) {
+  expect_hit(one({1.f / 3, 1.f / 3, 1}, {0, 0, -1}), 1.f, 1.f / 3, 1.f / 3);
+}
+
+TEST_P(TriangleCases, BackFaceIsHitWithoutCulling) {
+  expect_hit(one({0.25f, 0.5f, -2}, {0, 0, 1}), 2.f, 0.25f, 0.5f);
+}
+
+TEST_P(TriangleCases, CullingDropsOnlyTheBackFace) {
+  expect_hit(one({0.25f, 0.5f, 2}, {0, 0, -1}, 0.f, inf, true), 2.f, 0.25f, 0.5f);
+  expect_miss(one({0.25f, 0.5f, -2}, {0, 0, 1}, 0.f, inf, true));
+}
+
+// Points exactly on an edge or a vertex. The inclusive tests (U, V >= 0; E >= 0;
+// lambda >= 0) hit them all. watertight gives each point to exactly one side: its tie
+// rule shifts the point by -eps along the sheared x axis and -delta along y. For a ray
+// along -z the shear swaps x and y, so the point moves to y - eps, then x - delta:
+// only the hypotenuse BC keeps such points inside.
+struct Boundary {
+  const char* name;
+  float x, y;
+  bool watertight_hits;
+};
+const Boundary boundary_points[] = {
+    {"edge AB", 0.5f, 0.f, false}, {"edge BC", 0.5f, 0.5f, true}, {"edge CA", 0.f, 0.5f, false},
+    {"vertex A", 0.f, 0.f, false}, {"vertex B", 1.f, 0.f, false},  {"vertex C", 0.f, 1.f, false},
+};
+
+TEST_P(TriangleCases, EdgesAndVerticesFollowTheTestsRule) {
+  for (const Boundary& b : boundary_points) {
+    SCOPED_TRACE(b.name);
+    const Hits h = one({b.x, b.y, 1}, {0, 0, -1});
+    if (!watertight() || b.watertight_hits) expect_hit(h, 1.f, b.x, b.y);
+    else expect_miss(h);
+  }
+}
+
+TEST_P(TriangleCases, JustOutsideEachEdgeMisses) {
+  expect_miss(one({0.5f, -1e-4f, 1}, {0, 0, -1}));         // below AB
+  expect_miss(one({0.5f + 1e-4f, 0.5f, 1}, {0, 0, -1}));   // beyond BC
+  expect_miss(one({-1e-4f, 0.5f, 1}, {0, 0, -1}));         // left of CA
+  expect_miss(one({1.f + 1e-4f, 0.f, 1}, {0, 0, -1}));     // past vertex B
+}
+
+TEST_P(TriangleCases, DepthRangeIsInclusiveAtBothEnds) {
+  expect_miss(one({0.25f, 0.25f, -1}, {0, 0, -1}));              // behind the origin: t = -1
+  expect_miss(one({0.25f, 0.25f, 1}, {0, 0, -1}, 0.f, 0.5f));    // beyond tfar
+  expect_hit(one({0.25f, 0.25f, 1}, {0, 0, -1}, 0.f, 1.f), 1.f, 0.25f, 0.25f);  // t == tfar
+  expect_hit(one({0.25f, 0.25f, 1}, {0, 0, -1}, 1.f, 2.f), 1.f, 0.25f, 0.25f);  // t == tnear
+  expect_miss(one({0.25f, 0.25f, 1}, {0, 0, -1}, 1.5f, 2.f));   // before tnear
+}
+
+TEST_P(TriangleCases, RaysParallelToThePlaneMiss) {
+  expect_miss(one({-1, 0.25f, 0}, {1, 0, 0}));   // in the plane
+  expect_miss(one({-1, 0.25f, 1}, {1, 0, 0}));   // above it
+}
+
+TEST_P(TriangleCases, DegenerateTrianglesMiss) {
+  expect_miss(one({0.5f, 0, 1}, {0, 0, -1}, 0.f, inf, false, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}));  // collinear
+  expect_miss(one({0, 0, 1}, {0, 0, -1}, 0.f, inf, false, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}));     // a point
+  expect_miss(one({0.5f, 0, 1}, {0, 0, -1}, 0.f, inf, false, {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}}));  // repeated vertex
+}
+
+TEST_P(TriangleCases, InvalidRaysMissWithoutNaN) {
+  const Vec3 o{0.25f, 0.25f, 1}, d{0, 0, -1};
+  expect_miss(one({nan, o.y, o.z}, d));
+  expect_miss(one({o.x, inf, o.z}, d));
+  expect_miss(one(o, {0, nan, -1}));
+  expect_miss(one(o, {0, 0, -inf}));
+  expect_miss(one(o, {0, 0, 0}));                 // zero direction
+  expect_miss(one(o, d, nan, inf));
+  expect_miss(one(o, d, 0.f, nan));
+  expect_miss(one(o, d, 2.f, 1.f));               // tnear > tfar
+}
+
+TEST_P(TriangleCases, ClosestOfSeveralWinsAndTiesGoToTheLowerIndex) {
+  // three copies of the triangle at z = 0, z = -1 and z = 0 again, in that order
+  const TriangleSoup soup = make_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}, {1, 0, -1}, {0, 1, -1},
+                                            {0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  Rays rays;
+  rays.add({0.25f, 0.25f, 1}, {0, 0, -1});   // sees z = 0 first: prims 0 and 2 tie
+  rays.add({0.25f, 0.25f, -2}, {0, 0, 1});   // from below: z = -1 is closest
+  for (Layout layout : {Layout::ray_packets, Layout::primitive_lanes}) {
+    const Hits h = trace(soup, rays, GetParam().test, GetParam().isa, false, layout);
+    EXPECT_EQ(h.prim[0], 0u);
+    EXPECT_EQ(h.prim[1], 1u);
+    EXPECT_EQ(h.t[1], 1.f);
+  }
+}
+
+TEST_P(TriangleCases, OccludedIsTheAnyHitOfIntersect) {
+  const TriangleSoup soup = make_triangles(unit_triangle);
+  Rays rays;
+  rays.add({0.25f, 0.25f, 1}, {0, 0, -1});
+  rays.add({2, 2, 1}, {0, 0, -1});
+  rays.add({0.25f, 0.25f, 1}, {0, 0, -1}, 0.f, 0.5f);
+  rays.add({0.25f, 0.25f, -1}, {0, 0, 1});
+  for (bool cull : {false, true}) {
+    TriangleOptions options;
+    options.test = GetParam().test;
+    options.isa = GetParam().isa;
+    options.cull_backfaces = cull;
+    std::vector<std::uint8_t> out(rays.size(), 7);
+    occluded(soup, rays.view(), out, options);
+    EXPECT_EQ(out, (std::vector<std::uint8_t>{1, 0, 0, std::uint8_t(cull ? 0 : 1)}));
+  }
+}
+
+std::vector<Param> all_params() {
+  std::vector<Param> out;
+  for (TriangleTest t : all_triangle_tests)
+    for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512}) out.push_back({t, isa});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryTestAndIsa, TriangleCases, ::testing::ValuesIn(all_params()),
+                         [](const auto& info) {
+                           return std::string(to_string(info.param.test)) + "_" + std::string(to_string(info.param.isa));
+                         });
+
+}  // namespace
+}  // namespace polyhit::testing

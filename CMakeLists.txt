@@ -28,8 +28,10 @@ endif()
 include(cmake/Dependencies.cmake)
 add_subdirectory(kernels)
 
-if(POLYHIT_BUILD_TOOLS)
+if(POLYHIT_BUILD_TOOLS OR POLYHIT_BUILD_TESTS)
   add_subdirectory(reference)
+endif()
+if(POLYHIT_BUILD_TOOLS)
   add_subdirectory(bench)
 endif()
 

@@ -9,3 +9,11 @@ function(polyhit_test name)
 endfunction()
 
 polyhit_test(triangle_cases_test)
+polyhit_test(polygon_cases_test)
+# the identity test runs once per ISA, so that ctest spreads it over the cores
+add_executable(isa_identity_test isa_identity_test.cpp)
+target_include_directories(isa_identity_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isa_identity_test PRIVATE polyhit::kernels polyhit_scenes GTest::gtest GTest::gtest_main)
+foreach(isa scalar sse4_2 avx2 avx512)
+  add_test(NAME isa_identity_${isa} COMMAND isa_identity_test --gtest_filter=*/${isa})
+endforeach()

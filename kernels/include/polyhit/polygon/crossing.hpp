@@ -66,7 +66,7 @@ struct Crossing {
       const M straddles = prim.live(e) & (ly <= py) & (py < prim.slot(e, hi_y));
       // P left of the upward edge (or on it): the crossing is at or right of P
       const F side = prim.slot(e, ex) * (py - ly) - prim.slot(e, ey) * (px - prim.slot(e, lo_x));
-      odd = odd ^ (straddles & (side >= F(0.f)));
+      odd = simd::mask_xor(odd, straddles & (side >= F(0.f)));
     }
     return valid & odd;
   }

@@ -79,7 +79,7 @@ struct FanBarycentric {
       hit.fan = simd::select_int(here, I(f), hit.fan);
       found = found | here;
       // the next fan triangle's D(A, B', P) is this one's -D(A, P, C) = D(C, A, P) negated: exact
-      area_ab = -area_ca;
+      area_ab = simd::negate(area_ca);
       b[0] = c[0], b[1] = c[1], b[2] = c[2];
     }
     return valid & found;

@@ -84,7 +84,7 @@ struct Halfspace {
       if (e >= 1) {
         // fan triangle e-1 exists while e+1 < n; P is in it when D_{e+1} < 0, or when it is the last
         const M here = prim.live(e + 1) & !found & ((d_next < zero) | !prim.live(e + 2));
-        hit.U = simd::select(here, -d_next, hit.U);
+        hit.U = simd::select(here, simd::negate(d_next), hit.U);
         hit.V = simd::select(here, d_prev, hit.V);
         hit.den = simd::select(here, E + d_prev - d_next, hit.den);
         hit.fan = simd::select_int(here, I(e - 1), hit.fan);

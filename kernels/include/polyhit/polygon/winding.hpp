@@ -67,7 +67,7 @@ struct Winding {
       F x2, y2;
       sheared<Arch>(rd, prim, i + 1, x2, y2);
       const M up = y2 > zero;
-      const M straddles = prim.live(i) & ((y1 > zero) != up);
+      const M straddles = prim.live(i) & simd::mask_xor(y1 > zero, up);
       const F e = x2 * y1 - y2 * x1;
       // crosses right of the origin: e < 0 going up, e > 0 going down; e = 0 is a crossing
       M crosses = straddles & (simd::select(up, F(-1.f), one) * e >= zero);

@@ -76,6 +76,24 @@ template <class A>
 inline bool none(xsimd::batch_bool<float, A> m) { return xsimd::none(m); }
 template <class A>
 inline xsimd::batch<float, A> abs(xsimd::batch<float, A> x) { return xsimd::abs(x); }
+// Exclusive or of two masks. Not `a ^ b` nor `a != b`: in xsimd 8.1, batch_bool `^` is
+// an OR on AVX-512, and batch_bool<float> `!=` is _mm_cmpneq_ps on SSE, which is true for
+// every pair of all-ones (NaN-patterned) lanes. Each ISA gets the operator that works.
+[[maybe_unused]] inline bool mask_xor(bool a, bool b) { return a != b; }
+template <class A>
+inline xsimd::batch_bool<float, A> mask_xor(xsimd::batch_bool<float, A> a, xsimd::batch_bool<float, A> b) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) return a != b;
+  else return a ^ b;
+}
+
+// -x as a sign flip. Not unary minus: xsimd 8.1 computes it as 0 - x on AVX-512, which
+// gives +0 for x = 0 where SSE, AVX2 and scalar give -0.
+[[maybe_unused]] inline float negate(float x) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) ^ 0x80000000u); }
+template <class A>
+inline xsimd::batch<float, A> negate(xsimd::batch<float, A> x) {
+  return x ^ xsimd::batch<float, A>(-0.0f);
+}
+
 template <class A>
 inline xsimd::batch<float, A> xorsign(xsimd::batch<float, A> x, xsimd::batch<float, A> s) {
   return x ^ (s & xsimd::batch<float, A>(-0.0f));

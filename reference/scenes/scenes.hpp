@@ -1,0 +1,67 @@
+// reference/scenes/scenes.hpp: deterministic scenes and ray workloads, shared by the
+// tests, the fuzz, the sweeps and the benchmarks.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "polyhit/types.hpp"
+
+namespace polyhit::scenes {
+
+using Rng = std::mt19937_64;
+
+// An indexed mesh or soup; polygons use offsets (triangles: every 3).
+struct Mesh {
+  std::vector<Vec3> positions;
+  std::vector<std::uint32_t> indices;
+  std::vector<std::uint32_t> offsets{0};  // polygons only
+  std::size_t faces() const { return offsets.size() - 1; }
+  void add_face(std::initializer_list<std::uint32_t> f);
+  void add_face(const std::vector<std::uint32_t>& f);
+  std::vector<Vec3> face(std::size_t f) const;
+};
+
+struct RaySet {
+  std::vector<float> ox, oy, oz, dx, dy, dz, tnear, tfar;
+  void add(Vec3 o, Vec3 d, float tn = 0.f, float tf = std::numeric_limits<float>::infinity());
+  std::size_t size() const { return ox.size(); }
+  RayView view() const;
+  Vec3 origin(std::size_t i) const { return {ox[i], oy[i], oz[i]}; }
+  Vec3 direction(std::size_t i) const { return {dx[i], dy[i], dz[i]}; }
+  void append(const RaySet& other);
+};
+
+// ---- triangle scenes ----
+Mesh random_triangles(std::size_t n, Rng& rng, float size = 1.f);
+// A jittered (nx x ny)-cell grid of triangle pairs in the plane z = 0, moved by `offset`.
+Mesh grid(int nx, int ny, Vec3 offset, float jitter, Rng& rng);
+// n triangles around a shared centre vertex (a closed disc), moved by `offset`.
+Mesh fan(int n, Vec3 offset, float radius = 1.f);
+// A subdivided icosahedron: a closed mesh of 20 * 4^level triangles.
+Mesh sphere(int level, Vec3 centre, float radius);
+
+// ---- polygon scenes ----
+Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, Rng& rng);
+Mesh star_polygons(std::size_t n, int points, Rng& rng);             // star-shaped, concave
+Mesh self_intersecting_polygons(std::size_t n, int vertices, Rng& rng);
+Mesh quad_grid(int nx, int ny, Vec3 offset, float jitter, Rng& rng);  // planar quads sharing edges
+Mesh polygon_fan(int wedges, int arc_vertices, Vec3 offset);          // convex wedges around one vertex
+
+// ---- rays ----
+// Rays from random origins around the scene's box, aimed at random points of it.
+RaySet random_rays(const Mesh& m, std::size_t n, Rng& rng);
+// Rays aimed at `targets` from random directions, starting `distance` away.
+RaySet rays_at(const std::vector<Vec3>& targets, Rng& rng, float distance = 2.f);
+// Points of the faces: inside (random barycentric), on edges, on vertices.
+std::vector<Vec3> interior_points(const Mesh& m, std::size_t n, Rng& rng);
+std::vector<Vec3> edge_points(const Mesh& m, std::size_t n, Rng& rng);
+std::vector<Vec3> vertex_points(const Mesh& m, std::size_t n, Rng& rng);
+// A mix of invalid rays: NaN, inf, zero direction, tnear > tfar.
+RaySet invalid_rays(std::size_t n, Rng& rng);
+
+// The mesh's bounding box.
+void bounds(const Mesh& m, Vec3& lo, Vec3& hi);
+
+}  // namespace polyhit::scenes

@@ -1,0 +1,133 @@
+// Every ISA gives the scalar path's results bit for bit: hit, prim, fan and the bits of
+// t, u and v, for every test, on 10^6 random rays and 10^5 edge- and vertex-targeted
+// rays, in both layouts, with and without culling, for closest and any hit.
+// An ISA this CPU lacks is skipped, not failed.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdlib>
+#include <string>
+
+#include "scenes/scenes.hpp"
+#include "support/rays.hpp"
+
+namespace polyhit::testing {
+namespace {
+
+// Under the sanitizers everything runs ~10x slower; there the counts are divided by 10.
+std::size_t scaled(std::size_t n) { return std::getenv("POLYHIT_SANITIZED") ? n / 10 : n; }
+
+struct Result {
+  Hits hits;
+  std::vector<std::uint8_t> any;
+};
+
+template <class Soup, class Test>
+Result run(const Soup& soup, const scenes::RaySet& rays, Test test, Isa isa, bool cull, Layout layout) {
+  Result r{Hits(rays.size()), std::vector<std::uint8_t>(rays.size())};
+  Options<Test> o;
+  o.test = test, o.isa = isa, o.cull_backfaces = cull, o.layout = layout;
+  intersect(soup, rays.view(), r.hits.view(), o);
+  occluded(soup, rays.view(), r.any, o);
+  return r;
+}
+
+// Counts the rays where `b` differs from `a` in any bit; prints the first few.
+std::size_t mismatches(const Result& a, const Result& b, const scenes::RaySet& rays) {
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const bool same = a.hits.prim[i] == b.hits.prim[i] && a.hits.fan[i] == b.hits.fan[i] &&
+                      std::bit_cast<std::uint32_t>(a.hits.t[i]) == std::bit_cast<std::uint32_t>(b.hits.t[i]) &&
+                      std::bit_cast<std::uint32_t>(a.hits.u[i]) == std::bit_cast<std::uint32_t>(b.hits.u[i]) &&
+                      std::bit_cast<std::uint32_t>(a.hits.v[i]) == std::bit_cast<std::uint32_t>(b.hits.v[i]) &&
+                      a.any[i] == b.any[i];
+    if (!same && bad++ < 3)
+      ADD_FAILURE() << "ray " << i << " o=(" << rays.ox[i] << "," << rays.oy[i] << "," << rays.oz[i] << ") d=("
+                    << rays.dx[i] << "," << rays.dy[i] << "," << rays.dz[i] << "): prim " << a.hits.prim[i] << " vs "
+                    << b.hits.prim[i] << ", t " << a.hits.t[i] << " vs " << b.hits.t[i] << ", any " << int(a.any[i])
+                    << " vs " << int(b.any[i]);
+  }
+  return bad;
+}
+
+class IsaIdentity : public ::testing::TestWithParam<Isa> {
+ protected:
+  void SetUp() override {
+    if (!is_supported(GetParam())) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
+  }
+  // 10^6 random rays and 10^5 rays at edges and vertices, plus invalid ones
+  static scenes::RaySet workload(const scenes::Mesh& m, std::uint64_t seed) {
+    scenes::Rng rng(seed);
+    scenes::RaySet rays = scenes::random_rays(m, scaled(1000000), rng);
+    rays.append(scenes::rays_at(scenes::edge_points(m, scaled(50000), rng), rng));
+    rays.append(scenes::rays_at(scenes::vertex_points(m, scaled(50000), rng), rng));
+    rays.append(scenes::invalid_rays(1000, rng));
+    return rays;
+  }
+  // The targeted rays only, for the slower variants (culling, primitive lanes).
+  static scenes::RaySet targeted(const scenes::RaySet& all) {
+    scenes::RaySet out;
+    for (std::size_t i = scaled(1000000) - scaled(100000); i < all.size(); ++i)
+      out.add(all.origin(i), all.direction(i), all.tnear[i], all.tfar[i]);
+    return out;
+  }
+  template <class Soup, class Test>
+  void compare(const Soup& soup, const scenes::RaySet& all, Test test) {
+    SCOPED_TRACE(std::string(to_string(test)));
+    const Result ref = run(soup, all, test, Isa::scalar, false, Layout::ray_packets);
+    EXPECT_EQ(mismatches(ref, run(soup, all, test, GetParam(), false, Layout::ray_packets), all), 0u);
+    const scenes::RaySet few = targeted(all);
+    for (bool cull : {false, true}) {
+      SCOPED_TRACE(cull ? "culling" : "no culling");
+      const Result fref = run(soup, few, test, Isa::scalar, cull, Layout::ray_packets);
+      EXPECT_EQ(mismatches(fref, run(soup, few, test, GetParam(), cull, Layout::ray_packets), few), 0u);
+      EXPECT_EQ(mismatches(fref, run(soup, few, test, GetParam(), cull, Layout::primitive_lanes), few), 0u);
+    }
+  }
+};
+
+TEST_P(IsaIdentity, TriangleTestsMatchScalarBitForBit) {
+  scenes::Rng rng(1);
+  // a random soup plus a jittered grid, so that rays meet shared edges and vertices
+  scenes::Mesh m = scenes::random_triangles(12, rng);
+  const scenes::Mesh g = scenes::grid(2, 2, {-0.5f, -0.5f, 0.1f}, 0.3f, rng);
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.insert(m.positions.end(), g.positions.begin(), g.positions.end());
+  for (std::size_t f = 0; f < g.faces(); ++f)
+    m.add_face({base + g.indices[3 * f], base + g.indices[3 * f + 1], base + g.indices[3 * f + 2]});
+  const TriangleSoup soup(m.positions, m.indices);
+  const scenes::RaySet rays = workload(m, 2);
+  for (TriangleTest t : all_triangle_tests) compare(soup, rays, t);
+}
+
+TEST_P(IsaIdentity, PolygonTestsMatchScalarBitForBit) {
+  scenes::Rng rng(3);
+  // convex polygons of 3 to 9 vertices: every test accepts them
+  const scenes::Mesh m = scenes::random_convex_polygons(6, 3, 9, rng);
+  const PolygonSoup soup(m.positions, m.offsets, m.indices);
+  const scenes::RaySet rays = workload(m, 4);
+  for (PolygonTest t : all_polygon_tests) compare(soup, rays, t);
+}
+
+TEST_P(IsaIdentity, ConcaveAndSelfIntersectingPolygonsMatchScalarBitForBit) {
+  scenes::Rng rng(5);
+  scenes::Mesh m = scenes::star_polygons(3, 4, rng);
+  const scenes::Mesh s = scenes::self_intersecting_polygons(3, 6, rng);
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.insert(m.positions.end(), s.positions.begin(), s.positions.end());
+  for (std::size_t f = 0; f < s.faces(); ++f) {
+    std::vector<std::uint32_t> face;
+    for (std::uint32_t i = s.offsets[f]; i < s.offsets[f + 1]; ++i) face.push_back(base + s.indices[i]);
+    m.add_face(face);
+  }
+  const PolygonSoup soup(m.positions, m.offsets, m.indices);
+  const scenes::RaySet rays = workload(m, 6);
+  for (PolygonTest t : {PolygonTest::winding_angle, PolygonTest::winding, PolygonTest::crossing})
+    compare(soup, rays, t);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryIsa, IsaIdentity, ::testing::Values(Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+}  // namespace
+}  // namespace polyhit::testing

@@ -1,6 +1,7 @@
 #include "polyhit/polygon_soup.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -109,7 +110,30 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
         lo[a] = std::min(lo[a], v), hi[a] = std::max(hi[a], v);
       }
     }
-    const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    // A self-intersecting polygon whose lobes cancel (a bowtie) has a Newell normal near 0
+    // although it is planar. Then sum the fan terms (V_i - c) x (V_{i+1} - c) with their
+    // signs aligned to the largest: the plane's normal, oriented by that term.
+    double fan[3] = {0, 0, 0}, absolute = 0, largest[3] = {0, 0, 0}, largest_len = 0;
+    std::vector<std::array<double, 3>> terms;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& p = poly[i];
+      const Vec3& q = poly[(i + 1) % n];
+      const double a[3] = {p.x - c[0], p.y - c[1], p.z - c[2]}, b[3] = {q.x - c[0], q.y - c[1], q.z - c[2]};
+      const std::array<double, 3> t = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      const double l = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+      absolute += l;
+      if (l > largest_len) largest_len = l, largest[0] = t[0], largest[1] = t[1], largest[2] = t[2];
+      terms.push_back(t);
+    }
+    if (length < 1e-3 * absolute) {
+      for (const auto& t : terms) {
+        const double s = t[0] * largest[0] + t[1] * largest[1] + t[2] * largest[2] >= 0 ? 1 : -1;
+        for (int a = 0; a < 3; ++a) fan[a] += s * t[a];
+      }
+      for (int a = 0; a < 3; ++a) nrm[a] = fan[a];
+      length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    }
     const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
     if (length > 0) {

@@ -60,16 +60,23 @@ void RaySet::append(const RaySet& o) {
   for (std::size_t i = 0; i < o.size(); ++i) add(o.origin(i), o.direction(i), o.tnear[i], o.tfar[i]);
 }
 
-Mesh random_triangles(std::size_t n, Rng& rng, float size) {
+Mesh random_triangles(std::size_t n, Rng& rng, float size, bool well_shaped) {
   Mesh m;
-  for (std::size_t t = 0; t < n; ++t) {
+  while (m.faces() < n) {
     const Vec3 c{uniform(rng, -size, size), uniform(rng, -size, size), uniform(rng, -size, size)};
-    std::vector<std::uint32_t> f;
-    for (int k = 0; k < 3; ++k) {
-      f.push_back(static_cast<std::uint32_t>(m.positions.size()));
-      m.positions.push_back(add(c, scale(random_direction(rng), size * uniform(rng, 0.1f, 0.5f))));
+    Vec3 p[3];
+    for (Vec3& v : p) v = add(c, scale(random_direction(rng), size * uniform(rng, 0.1f, 0.5f)));
+    if (well_shaped) {
+      bool ok = true;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 a = unit(sub(p[(k + 1) % 3], p[k])), b = unit(sub(p[(k + 2) % 3], p[k]));
+        ok = ok && a.x * b.x + a.y * b.y + a.z * b.z < 0.866f;  // angle > 30 degrees
+      }
+      if (!ok) continue;
     }
-    m.add_face(f);
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    for (const Vec3& v : p) m.positions.push_back(v);
+    m.add_face({base, base + 1, base + 2});
   }
   return m;
 }
@@ -135,17 +142,19 @@ Mesh sphere(int level, Vec3 centre, float radius) {
   return m;
 }
 
-Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, Rng& rng) {
+Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, Rng& rng, bool well_shaped) {
   Mesh m;
   for (std::size_t p = 0; p < n; ++p) {
     const int k = std::uniform_int_distribution<int>(min_vertices, max_vertices)(rng);
     Vec3 e1, e2;
     random_frame(rng, e1, e2);
     const Vec3 c{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-    const float rx = uniform(rng, 0.2f, 0.6f), ry = uniform(rng, 0.2f, 0.6f);
-    // sorted random angles on an ellipse: a convex polygon
+    const float rx = uniform(rng, 0.2f, 0.6f), ry = rx * uniform(rng, well_shaped ? 0.7f : 0.3f, 1.f);
+    // sorted angles on an ellipse: a convex polygon
     std::vector<float> angles(static_cast<std::size_t>(k));
-    for (auto& a : angles) a = uniform(rng, 0, 2 * pi);
+    const float step = 2 * pi / static_cast<float>(k);
+    for (std::size_t i = 0; i < angles.size(); ++i)
+      angles[i] = well_shaped ? step * (static_cast<float>(i) + uniform(rng, -0.33f, 0.33f)) : uniform(rng, 0, 2 * pi);
     std::sort(angles.begin(), angles.end());
     std::vector<std::uint32_t> f;
     for (float a : angles) {
@@ -244,10 +253,11 @@ RaySet random_rays(const Mesh& m, std::size_t n, Rng& rng) {
   return rays;
 }
 
-RaySet rays_at(const std::vector<Vec3>& targets, Rng& rng, float distance) {
+RaySet rays_at(const std::vector<Vec3>& targets, Rng& rng, float distance, Vec3 normal, float min_cos) {
   RaySet rays;
   for (const Vec3& t : targets) {
-    const Vec3 d = random_direction(rng);
+    Vec3 d = random_direction(rng);
+    while (std::abs(d.x * normal.x + d.y * normal.y + d.z * normal.z) < min_cos) d = random_direction(rng);
     rays.add(sub(t, scale(d, distance)), d);
   }
   return rays;

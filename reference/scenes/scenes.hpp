@@ -34,7 +34,8 @@ struct RaySet {
 };
 
 // ---- triangle scenes ----
-Mesh random_triangles(std::size_t n, Rng& rng, float size = 1.f);
+// With `well_shaped`, every triangle has all angles >= 30 degrees.
+Mesh random_triangles(std::size_t n, Rng& rng, float size = 1.f, bool well_shaped = false);
 // A jittered (nx x ny)-cell grid of triangle pairs in the plane z = 0, moved by `offset`.
 Mesh grid(int nx, int ny, Vec3 offset, float jitter, Rng& rng);
 // n triangles around a shared centre vertex (a closed disc), moved by `offset`.
@@ -43,7 +44,9 @@ Mesh fan(int n, Vec3 offset, float radius = 1.f);
 Mesh sphere(int level, Vec3 centre, float radius);
 
 // ---- polygon scenes ----
-Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, Rng& rng);
+// Vertices at random angles on a random ellipse; with `well_shaped`, at evenly spaced
+// angles (jittered by a third of the spacing) on an ellipse of axis ratio >= 0.7.
+Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, Rng& rng, bool well_shaped = false);
 Mesh star_polygons(std::size_t n, int points, Rng& rng);             // star-shaped, concave
 Mesh self_intersecting_polygons(std::size_t n, int vertices, Rng& rng);
 Mesh quad_grid(int nx, int ny, Vec3 offset, float jitter, Rng& rng);  // planar quads sharing edges
@@ -52,8 +55,10 @@ Mesh polygon_fan(int wedges, int arc_vertices, Vec3 offset);          // convex 
 // ---- rays ----
 // Rays from random origins around the scene's box, aimed at random points of it.
 RaySet random_rays(const Mesh& m, std::size_t n, Rng& rng);
-// Rays aimed at `targets` from random directions, starting `distance` away.
-RaySet rays_at(const std::vector<Vec3>& targets, Rng& rng, float distance = 2.f);
+// Rays aimed at `targets` from random directions, starting `distance` away. With a
+// `normal`, only directions at least `min_cos` away from grazing its plane.
+RaySet rays_at(const std::vector<Vec3>& targets, Rng& rng, float distance = 2.f, Vec3 normal = {0, 0, 0},
+               float min_cos = 0.f);
 // Points of the faces: inside (random barycentric), on edges, on vertices.
 std::vector<Vec3> interior_points(const Mesh& m, std::size_t n, Rng& rng);
 std::vector<Vec3> edge_points(const Mesh& m, std::size_t n, Rng& rng);

@@ -24,7 +24,9 @@ inline constexpr float default_planarity_tolerance = 1e-3f;
 // in order; offsets has one more element than there are faces and starts at 0.
 //
 // The plane of a polygon is its Newell normal n (computed in double, then rounded)
-// through the vertex centroid c: n.x = n.c. The constructor throws polyhit::Error naming
+// through the vertex centroid c: n.x = n.c. Where the Newell normal nearly vanishes
+// (|n| < 10^-3 of the sum of |(V_i - c) x (V_{i+1} - c)|: a bowtie whose lobes cancel),
+// n is instead the sum of those terms with their signs aligned to the largest one. The constructor throws polyhit::Error naming
 // the face when a face has fewer than 3 vertices, an index is out of range, the offsets
 // do not increase, or a vertex lies off the plane by more than planarity_tolerance times
 // the face's bounding-box diagonal; and naming the vertex when a coordinate is not finite.

@@ -1,0 +1,112 @@
+// Bad input gets a clear error that names the bad item, and a query with a bad argument
+// leaves its output untouched.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/rays.hpp"
+
+namespace polyhit::testing {
+namespace {
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const std::vector<Vec3> square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+
+TEST(SoupErrors, TriangleIndexCountMustBeAMultipleOfThree) {
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 3};
+  EXPECT_EQ(error_of([&] { TriangleSoup(square, idx); }), "index count 4 is not a multiple of 3");
+}
+
+TEST(SoupErrors, TriangleIndexOutOfRangeNamesTheTriangle) {
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 9};
+  EXPECT_EQ(error_of([&] { TriangleSoup(square, idx); }),
+            "triangle 1: vertex index 9 is out of range (the soup has 4 positions)");
+}
+
+TEST(SoupErrors, NonFiniteCoordinateNamesTheVertex) {
+  std::vector<Vec3> bad = square;
+  bad[2].y = nan;
+  const std::vector<std::uint32_t> idx = {0, 1, 2};
+  EXPECT_EQ(error_of([&] { TriangleSoup(bad, idx); }), "vertex 2: coordinate is not finite");
+  const std::vector<std::uint32_t> off = {0, 3};
+  EXPECT_EQ(error_of([&] { PolygonSoup(bad, off, idx); }), "vertex 2: coordinate is not finite");
+}
+
+TEST(SoupErrors, PolygonWithTooFewVerticesNamesTheFace) {
+  const std::vector<std::uint32_t> off = {0, 3, 5}, idx = {0, 1, 2, 2, 3};
+  EXPECT_EQ(error_of([&] { PolygonSoup(square, off, idx); }), "face 1: has 2 vertices; a polygon needs at least 3");
+}
+
+TEST(SoupErrors, PolygonIndexOutOfRangeNamesTheFace) {
+  const std::vector<std::uint32_t> off = {0, 4}, idx = {0, 1, 7, 3};
+  EXPECT_EQ(error_of([&] { PolygonSoup(square, off, idx); }),
+            "face 0: vertex index 7 is out of range (the soup has 4 positions)");
+}
+
+TEST(SoupErrors, OffsetsMustStartAtZeroIncreaseAndCoverTheIndices) {
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 3};
+  EXPECT_EQ(error_of([&] { PolygonSoup(square, std::vector<std::uint32_t>{1, 4}, idx); }), "offsets must start with 0");
+  EXPECT_EQ(error_of([&] { PolygonSoup(square, std::vector<std::uint32_t>{0, 3}, idx); }),
+            "offsets end at 3 but there are 4 indices");
+  EXPECT_EQ(error_of([&] { PolygonSoup(square, std::vector<std::uint32_t>{0, 4, 3, 4}, idx); }),
+            "face 1: offsets decrease");
+}
+
+TEST(SoupErrors, NonPlanarPolygonBeyondTheToleranceNamesTheFaceAndVertex) {
+  std::vector<Vec3> bent = square;
+  bent[2].z = 0.05f;  // 0.0125 off the best plane, for a diagonal of ~1.4
+  const std::vector<std::uint32_t> off = {0, 4}, idx = {0, 1, 2, 3};
+  const std::string e = error_of([&] { PolygonSoup(bent, off, idx); });
+  EXPECT_EQ(e.rfind("face 0: not planar: vertex ", 0), 0u) << e;
+  // within a looser tolerance it is accepted
+  EXPECT_EQ(error_of([&] { PolygonSoup(bent, off, idx, 0.02f); }), "(no error)");
+}
+
+TEST(SoupErrors, MismatchedCountsAndNullArraysAreRefusedBeforeAnyOutput) {
+  const TriangleSoup soup = make_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  Rays rays;
+  rays.add({0.2f, 0.2f, 1}, {0, 0, -1});
+  rays.add({0.2f, 0.2f, 1}, {0, 0, -1});
+  Hits short_hits(1);
+  EXPECT_EQ(error_of([&] { intersect(soup, rays.view(), short_hits.view()); }), "HitView has 1 elements for 2 rays");
+  EXPECT_EQ(short_hits.prim[0], 12345u);
+  std::vector<std::uint8_t> out(1);
+  EXPECT_EQ(error_of([&] { occluded(soup, rays.view(), out); }), "occlusion output has 1 elements for 2 rays");
+  RayView view = rays.view();
+  view.dir_y = nullptr;
+  Hits hits(2);
+  EXPECT_EQ(error_of([&] { intersect(soup, view, hits.view()); }),
+            "RayView: every array must be non-null when count > 0");
+}
+
+TEST(SoupErrors, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (TriangleTest t : all_triangle_tests) EXPECT_EQ(parse_test<TriangleTest>(to_string(t)), t);
+  for (PolygonTest t : all_polygon_tests) EXPECT_EQ(parse_test<PolygonTest>(to_string(t)), t);
+  EXPECT_FALSE(parse_test<TriangleTest>("winding").has_value());
+  EXPECT_FALSE(parse_test<PolygonTest>("moller_trumbore").has_value());
+  EXPECT_EQ(to_string(TriangleTest::moller_trumbore), "moller_trumbore");
+  EXPECT_EQ(to_string(PolygonTest::fan_barycentric), "fan_barycentric");
+  for (Isa i : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512, Isa::best}) EXPECT_EQ(parse_isa(to_string(i)), i);
+  EXPECT_FALSE(parse_isa("avx1024").has_value());
+}
+
+TEST(SoupErrors, BytesPerPrimitiveCountWhatEachTestStores) {
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::watertight), 36u);       // three vertices
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::moller_trumbore), 48u);  // v0, two edges, the normal
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::barycentric), 56u);      // vertices, plane, 1/n.n
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::halfspace), 65u);        // plane, 2D vertices and edges, axis
+  const PolygonSoup soup = make_polygons({square});
+  for (PolygonTest t : all_polygon_tests) EXPECT_GT(bytes_per_primitive(soup, t), 0u) << to_string(t);
+}
+
+}  // namespace
+}  // namespace polyhit::testing

@@ -1,0 +1,47 @@
+// Several threads may query one soup at once, including its lazy first preparation,
+// and get the single-threaded results. Run under the sanitizer build too.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "scenes/scenes.hpp"
+#include "support/rays.hpp"
+
+namespace polyhit::testing {
+namespace {
+
+TEST(Threads, ConcurrentQueriesOnOneSoupMatchTheSerialResult) {
+  scenes::Rng rng(31);
+  const scenes::Mesh tm = scenes::random_triangles(64, rng);
+  const scenes::Mesh pm = scenes::random_convex_polygons(32, 3, 8, rng);
+  const scenes::RaySet rays = scenes::random_rays(tm, 20000, rng);
+  const Rays r{rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.tnear, rays.tfar};
+  // reference results, on their own soups, prepared serially
+  std::vector<Hits> tri_ref, poly_ref;
+  for (TriangleTest t : all_triangle_tests) tri_ref.push_back(trace(TriangleSoup(tm.positions, tm.indices), r, t));
+  for (PolygonTest t : all_polygon_tests)
+    poly_ref.push_back(trace(PolygonSoup(pm.positions, pm.offsets, pm.indices), r, t));
+
+  // fresh soups: the threads race to prepare them, in both layouts
+  const TriangleSoup tris(tm.positions, tm.indices);
+  const PolygonSoup polys(pm.positions, pm.offsets, pm.indices);
+  std::vector<std::thread> threads;
+  std::vector<int> failures(8, 0);
+  for (int k = 0; k < 8; ++k)
+    threads.emplace_back([&, k] {
+      const Layout layout = k % 2 ? Layout::primitive_lanes : Layout::ray_packets;
+      for (std::size_t i = 0; i < all_triangle_tests.size(); ++i) {
+        const Hits h = trace(tris, r, all_triangle_tests[(i + k) % 4], Isa::best, false, layout);
+        failures[k] += h.prim != tri_ref[(i + k) % 4].prim || h.t != tri_ref[(i + k) % 4].t;
+      }
+      for (std::size_t i = 0; i < all_polygon_tests.size(); ++i) {
+        const Hits h = trace(polys, r, all_polygon_tests[(i + k) % 5], Isa::best, false, layout);
+        failures[k] += h.prim != poly_ref[(i + k) % 5].prim || h.t != poly_ref[(i + k) % 5].t;
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
+}
+
+}  // namespace
+}  // namespace polyhit::testing

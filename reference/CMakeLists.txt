@@ -4,3 +4,12 @@
 add_library(polyhit_scenes STATIC scenes/scenes.cpp)
 target_include_directories(polyhit_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_scenes PUBLIC polyhit::kernels)
+
+add_library(polyhit_io STATIC io/obj.cpp io/rays_csv.cpp)
+target_include_directories(polyhit_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyhit_io PUBLIC polyhit_scenes)
+
+if(POLYHIT_BUILD_TOOLS OR POLYHIT_BUILD_TESTS)
+  add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp)
+  target_link_libraries(polyhit PRIVATE polyhit_io CLI11::CLI11)
+endif()

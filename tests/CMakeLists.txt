@@ -26,3 +26,75 @@ polyhit_test(soup_errors_test)
 polyhit_test(weights_test)
 polyhit_test(threads_test)
 target_link_libraries(threads_test PRIVATE polyhit_scenes)
+
+# The CLI: golden files and every error case. The goldens were worked by hand: the rays
+# meet the triangles (0,0,0),(1,0,0),(0,1,0) and the one below it at t = 1 exactly, with
+# u = x and v = y (0.25 = 0x1p-2, 0.5 = 0x1p-1); ray 2 stops at tfar 0.5; ray 3 misses.
+# In quads.obj ray 0 lies on the square's diagonal, which halfspace gives to fan triangle
+# 1 (u = 1/4, v = 0); ray 1 meets the square from below at t = 2 in fan triangle 1
+# (u = v = 1/4); ray 4 is in the pentagon's fan triangle 1, (2,0),(3.5,0.5),(2.5,1.2), at
+# u = 0.35/1.55 and v = 0.5/1.55.
+set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+file(MAKE_DIRECTORY ${cli_out})
+function(polyhit_cli_case name)
+  cmake_parse_arguments(C "" "GOLDEN;EXPECT_ERROR" "ARGS" ${ARGN})
+  set(out ${cli_out}/${name}.csv)
+  # the arguments travel as one |-separated string: a ;-list would be split by add_test
+  list(JOIN C_ARGS "|" joined)
+  set(defs -DCLI=$<TARGET_FILE:polyhit> "-DARGS=trace|${joined}|--out|${out}" -DOUT=${out})
+  if(C_GOLDEN)
+    list(APPEND defs -DGOLDEN=${cli_dir}/${C_GOLDEN})
+  else()
+    list(APPEND defs "-DEXPECT_ERROR=${C_EXPECT_ERROR}")
+  endif()
+  add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} -E rm -f ${out})
+  add_test(NAME cli_${name}_run COMMAND ${CMAKE_COMMAND} ${defs} -P ${cli_dir}/run_case.cmake)
+  set_tests_properties(cli_${name}_run PROPERTIES DEPENDS cli_${name})
+endfunction()
+set(scene --scene ${cli_dir}/scene.obj --rays ${cli_dir}/rays.csv)
+foreach(isa scalar best)
+  polyhit_cli_case(watertight_${isa} ARGS ${scene} --test watertight --isa ${isa} GOLDEN trace_watertight.csv)
+endforeach()
+foreach(test barycentric halfspace moller_trumbore)
+  polyhit_cli_case(${test} ARGS ${scene} --test ${test} GOLDEN trace_watertight.csv)
+endforeach()
+polyhit_cli_case(any ARGS ${scene} --test moller_trumbore --query any GOLDEN trace_any.csv)
+polyhit_cli_case(culled ARGS ${scene} --test watertight --cull GOLDEN trace_culled.csv)
+polyhit_cli_case(quads_halfspace ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test halfspace
+                 GOLDEN trace_quads_halfspace.csv)
+polyhit_cli_case(unknown_test ARGS ${scene} --test bogus EXPECT_ERROR "unknown test 'bogus'")
+polyhit_cli_case(missing_scene ARGS --scene ${cli_dir}/nope.obj --rays ${cli_dir}/rays.csv --test watertight
+                 EXPECT_ERROR "nope.obj: cannot open the file")
+polyhit_cli_case(missing_rays ARGS --scene ${cli_dir}/scene.obj --rays ${cli_dir}/nope.csv --test watertight
+                 EXPECT_ERROR "nope.csv: cannot open the file")
+polyhit_cli_case(index_out_of_range ARGS --scene ${cli_dir}/bad_index.obj --rays ${cli_dir}/rays.csv --test watertight
+                 EXPECT_ERROR "bad_index.obj:5: vertex index 7 is out of range")
+polyhit_cli_case(short_face ARGS --scene ${cli_dir}/short_face.obj --rays ${cli_dir}/rays.csv --test winding
+                 EXPECT_ERROR "short_face.obj:3: a face needs at least 3 vertices")
+polyhit_cli_case(malformed_vertex ARGS --scene ${cli_dir}/bad_number.obj --rays ${cli_dir}/rays.csv --test winding
+                 EXPECT_ERROR "bad_number.obj:1: 'zero' is not a number")
+polyhit_cli_case(wrong_columns ARGS --scene ${cli_dir}/scene.obj --rays ${cli_dir}/short_row.csv --test watertight
+                 EXPECT_ERROR "short_row.csv:2: expected 8 columns, found 7")
+polyhit_cli_case(bad_header ARGS --scene ${cli_dir}/scene.obj --rays ${cli_dir}/bad_header.csv --test watertight
+                 EXPECT_ERROR "bad_header.csv:1: the header must be")
+polyhit_cli_case(bad_value ARGS --scene ${cli_dir}/scene.obj --rays ${cli_dir}/bad_value.csv --test watertight
+                 EXPECT_ERROR "bad_value.csv:2: column 8: 'abc' is not a number")
+polyhit_cli_case(triangle_test_on_quads ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test watertight
+                 EXPECT_ERROR "quads.obj:6: the watertight test needs triangles")
+polyhit_cli_case(unknown_isa ARGS ${scene} --test watertight --isa avx1024 EXPECT_ERROR "unknown ISA 'avx1024'")
+
+# find_package(polyhit) from an outside project, against a fresh install.
+set(consumer_flags "")
+if(POLYHIT_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work "-DEXTRA_FLAGS=${consumer_flags}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+
+# No ISA's translation unit exports a merge-able symbol that another ISA could take over.
+add_test(NAME isa_symbols_are_private
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:polyhit_kernels>,|>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/isa_symbols.cmake)

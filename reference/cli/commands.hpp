@@ -1,0 +1,12 @@
+// reference/cli/commands.hpp: the subcommands of the `polyhit` tool.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace polyhit::cli {
+
+void add_trace(CLI::App& app);
+void add_info(CLI::App& app);
+void add_demo(CLI::App& app);
+
+}  // namespace polyhit::cli

@@ -1,0 +1,23 @@
+// polyhit: trace rays through a scene with any test, show the ISAs, and (in later
+// subcommands) fuzz against Embree and sweep where the methods fail.
+#include <iostream>
+
+#include "commands.hpp"
+#include "polyhit/polyhit.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"polyhit: ray/triangle and ray/polygon intersection kernels"};
+  app.require_subcommand(1);
+  polyhit::cli::add_trace(app);
+  polyhit::cli::add_info(app);
+  polyhit::cli::add_demo(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "polyhit: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,26 @@
+# One CLI case: runs polyhit with ARGS and checks the exit status, the stderr
+# message, and either the output file against GOLDEN or that no output file exists.
+#   -DCLI=... -DARGS=... -DOUT=... [-DGOLDEN=...] [-DEXPECT_ERROR=regex]
+#   ARGS is |-separated.
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${CLI} ${args} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(DEFINED EXPECT_ERROR)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "expected failure, got exit 0")
+  endif()
+  if(NOT err MATCHES "${EXPECT_ERROR}")
+    message(FATAL_ERROR "stderr does not match '${EXPECT_ERROR}':\n${err}")
+  endif()
+  if(EXISTS ${OUT} OR EXISTS ${OUT}.tmp)
+    message(FATAL_ERROR "a failed run left ${OUT} behind")
+  endif()
+else()
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "exit ${rc}: ${err}")
+  endif()
+  file(READ ${OUT} got)
+  file(READ ${GOLDEN} want)
+  if(NOT got STREQUAL want)
+    message(FATAL_ERROR "${OUT} differs from ${GOLDEN}:\n--- got\n${got}--- want\n${want}")
+  endif()
+endif()

@@ -1,0 +1,6 @@
+# An outside project that finds the installed polyhit package and links polyhit::kernels.
+cmake_minimum_required(VERSION 3.25)
+project(polyhit_consumer LANGUAGES CXX)
+find_package(polyhit 0.1 CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE polyhit::kernels)

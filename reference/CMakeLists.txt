@@ -13,3 +13,11 @@ if(POLYHIT_BUILD_TOOLS OR POLYHIT_BUILD_TESTS)
   add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp)
   target_link_libraries(polyhit PRIVATE polyhit_io CLI11::CLI11)
 endif()
+
+add_library(polyhit_embree STATIC embree/embree_scene.cpp)
+target_include_directories(polyhit_embree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyhit_embree PUBLIC polyhit_scenes PRIVATE embree)
+
+add_library(polyhit_exact STATIC exact/oracle.cpp)
+target_include_directories(polyhit_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyhit_exact PUBLIC polyhit::kernels PRIVATE CGAL::CGAL)

@@ -1,0 +1,335 @@
+#include "embree_scene.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+namespace polyhit::embree {
+
+namespace {
+
+RTCDevice g_device = nullptr;
+std::once_flag g_once;
+
+RTCDevice device() {
+  init_device();
+  return g_device;
+}
+
+constexpr float inf = std::numeric_limits<float>::infinity();
+
+// 2D coordinates after dropping the dominant axis of the Newell normal, and its sign
+void project(const std::vector<Vec3>& p, std::vector<double>& x, std::vector<double>& y, double& orientation) {
+  double n[3] = {0, 0, 0};
+  const std::size_t m = p.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec3 &a = p[i], &b = p[(i + 1) % m];
+    n[0] += (double(a.y) - b.y) * (double(a.z) + b.z);
+    n[1] += (double(a.z) - b.z) * (double(a.x) + b.x);
+    n[2] += (double(a.x) - b.x) * (double(a.y) + b.y);
+  }
+  const int axis = std::abs(n[0]) >= std::abs(n[1]) ? (std::abs(n[0]) >= std::abs(n[2]) ? 0 : 2)
+                                                    : (std::abs(n[1]) >= std::abs(n[2]) ? 1 : 2);
+  orientation = n[axis] >= 0 ? 1 : -1;
+  x.clear(), y.clear();
+  for (const Vec3& v : p) x.push_back(component(v, (axis + 1) % 3)), y.push_back(component(v, (axis + 2) % 3));
+}
+
+double cross(double ax, double ay, double bx, double by, double cx, double cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+}  // namespace
+
+const char* to_string(Mode m) { return m == Mode::robust ? "robust" : "default"; }
+const char* to_string(Api a) {
+  switch (a) {
+    case Api::one: return "1";
+    case Api::four: return "4";
+    case Api::eight: return "8";
+    case Api::sixteen: return "16";
+    case Api::stream: return "1M";
+  }
+  return "?";
+}
+bool parse(const std::string& s, Mode& m) {
+  if (s == "default") return m = Mode::normal, true;
+  if (s == "robust") return m = Mode::robust, true;
+  return false;
+}
+bool parse(const std::string& s, Api& a) {
+  for (Api x : {Api::one, Api::four, Api::eight, Api::sixteen, Api::stream})
+    if (s == to_string(x)) return a = x, true;
+  return false;
+}
+
+void init_device(const std::string& isa) {
+  std::call_once(g_once, [&] {
+    const std::string config = "threads=1" + (isa.empty() ? std::string() : ",isa=" + isa);
+    g_device = rtcNewDevice(config.c_str());
+    if (!g_device) throw Error("Embree: rtcNewDevice(\"" + config + "\") failed");
+  });
+}
+
+bool is_simple(const std::vector<Vec3>& polygon) {
+  std::vector<double> x, y;
+  double orient;
+  project(polygon, x, y, orient);
+  const std::size_t m = x.size();
+  const auto seg = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t l) {
+    const double d1 = cross(x[i], y[i], x[j], y[j], x[k], y[k]), d2 = cross(x[i], y[i], x[j], y[j], x[l], y[l]);
+    const double d3 = cross(x[k], y[k], x[l], y[l], x[i], y[i]), d4 = cross(x[k], y[k], x[l], y[l], x[j], y[j]);
+    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+  };
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t k = i + 2; k < m; ++k) {
+      if (i == 0 && k == m - 1) continue;  // adjacent through the closing edge
+      if (seg(i, (i + 1) % m, k, (k + 1) % m)) return false;
+    }
+  return true;
+}
+
+std::vector<std::array<std::uint32_t, 3>> ear_clip(const std::vector<Vec3>& polygon) {
+  std::vector<double> x, y;
+  double orient;
+  project(polygon, x, y, orient);
+  std::vector<std::uint32_t> left(polygon.size());
+  for (std::uint32_t i = 0; i < left.size(); ++i) left[i] = i;
+  std::vector<std::array<std::uint32_t, 3>> out;
+  while (left.size() > 3) {
+    bool clipped = false;
+    for (std::size_t i = 0; i < left.size() && !clipped; ++i) {
+      const std::uint32_t a = left[(i + left.size() - 1) % left.size()], b = left[i], c = left[(i + 1) % left.size()];
+      if (orient * cross(x[a], y[a], x[b], y[b], x[c], y[c]) <= 0) continue;  // reflex or flat corner
+      bool empty = true;
+      for (std::uint32_t q : left) {
+        if (q == a || q == b || q == c) continue;
+        if (orient * cross(x[a], y[a], x[b], y[b], x[q], y[q]) >= 0 &&
+            orient * cross(x[b], y[b], x[c], y[c], x[q], y[q]) >= 0 &&
+            orient * cross(x[c], y[c], x[a], y[a], x[q], y[q]) >= 0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) return {};  // not simple
+  }
+  out.push_back({left[0], left[1], left[2]});
+  return out;
+}
+
+struct Scene::Impl {
+  RTCScene scene = nullptr;
+  std::vector<std::uint32_t> prim_of;  // Embree primID -> polyhit primitive
+  std::vector<std::uint32_t> fan_of;   // Embree primID -> fan triangle
+  bool quads = false;
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+  }
+};
+
+Scene::Scene(const scenes::Mesh& mesh, Shape shape, Mode mode) : impl_(std::make_unique<Impl>()) {
+  RTCDevice dev = device();
+  impl_->scene = rtcNewScene(dev);
+  if (mode == Mode::robust) rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  std::vector<std::uint32_t> idx;
+  const std::size_t faces = shape == Shape::triangles ? mesh.indices.size() / 3 : mesh.faces();
+  included_.assign(faces, true);
+  if (shape == Shape::triangles) {
+    idx = mesh.indices;
+    for (std::uint32_t t = 0; t < faces; ++t) impl_->prim_of.push_back(t), impl_->fan_of.push_back(0);
+  } else if (shape == Shape::quads) {
+    impl_->quads = true;
+    for (std::uint32_t f = 0; f < faces; ++f) {
+      if (mesh.offsets[f + 1] - mesh.offsets[f] != 4) throw Error("Embree quads need 4-gons; face " + std::to_string(f));
+      for (int k = 0; k < 4; ++k) idx.push_back(mesh.indices[mesh.offsets[f] + k]);
+      impl_->prim_of.push_back(f), impl_->fan_of.push_back(0);
+    }
+  } else {
+    for (std::uint32_t f = 0; f < faces; ++f) {
+      const std::vector<Vec3> poly = mesh.face(f);
+      const std::uint32_t* fi = &mesh.indices[mesh.offsets[f]];
+      std::vector<double> x, y;
+      double orient;
+      project(poly, x, y, orient);
+      // convex: every turn the same way (the fan from vertex 0 then covers it exactly)
+      bool convex = true;
+      for (std::size_t i = 0; i < poly.size() && convex; ++i) {
+        const std::size_t j = (i + 1) % poly.size(), k = (i + 2) % poly.size();
+        convex = orient * cross(x[i], y[i], x[j], y[j], x[k], y[k]) >= 0;
+      }
+      if (convex && is_simple(poly)) {
+        for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
+          idx.insert(idx.end(), {fi[0], fi[k], fi[k + 1]}), impl_->prim_of.push_back(f), impl_->fan_of.push_back(k - 1);
+        continue;
+      }
+      const auto ears = is_simple(poly) ? ear_clip(poly) : std::vector<std::array<std::uint32_t, 3>>{};
+      if (ears.empty()) {
+        included_[f] = false;
+        continue;
+      }
+      for (const auto& e : ears)
+        idx.insert(idx.end(), {fi[e[0]], fi[e[1]], fi[e[2]]}), impl_->prim_of.push_back(f), impl_->fan_of.push_back(0);
+    }
+  }
+  RTCGeometry g = rtcNewGeometry(dev, impl_->quads ? RTC_GEOMETRY_TYPE_QUAD : RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), mesh.positions.size()));
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+    vb[3 * i] = mesh.positions[i].x, vb[3 * i + 1] = mesh.positions[i].y, vb[3 * i + 2] = mesh.positions[i].z;
+  const unsigned per = impl_->quads ? 4 : 3;
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0,
+                                                            impl_->quads ? RTC_FORMAT_UINT4 : RTC_FORMAT_UINT3,
+                                                            per * sizeof(unsigned), idx.size() / per));
+  for (std::size_t i = 0; i < idx.size(); ++i) ib[i] = idx[i];
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(impl_->scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(impl_->scene);
+}
+
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+namespace {
+
+template <class RH>
+void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::size_t n, std::size_t K) {
+  for (std::size_t j = 0; j < K; ++j) {
+    const std::size_t i = base + (j < n ? j : 0);
+    valid[j] = j < n ? -1 : 0;
+    rh.ray.org_x[j] = r.org_x[i], rh.ray.org_y[j] = r.org_y[i], rh.ray.org_z[j] = r.org_z[i];
+    rh.ray.dir_x[j] = r.dir_x[i], rh.ray.dir_y[j] = r.dir_y[i], rh.ray.dir_z[j] = r.dir_z[i];
+    rh.ray.tnear[j] = r.tnear[i], rh.ray.tfar[j] = r.tfar[i];
+    rh.ray.time[j] = 0, rh.ray.mask[j] = 0xffffffffu, rh.ray.id[j] = 0, rh.ray.flags[j] = 0;
+    rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID, rh.hit.primID[j] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+}  // namespace
+
+void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  const Impl& I = *impl_;
+  // quads report Embree's (u, v) over the whole quad, v0 = (0,0) ... v3 = (0,1): the
+  // benchmarks use them for speed only
+  const auto store = [&](std::size_t i, unsigned geom, unsigned prim, float t, float u, float v) {
+    if (geom == RTC_INVALID_GEOMETRY_ID) {
+      if (h.t) h.t[i] = inf;
+      if (h.u) h.u[i] = 0;
+      if (h.v) h.v[i] = 0;
+      if (h.prim) h.prim[i] = no_hit;
+      if (h.fan) h.fan[i] = 0;
+      return;
+    }
+    if (h.t) h.t[i] = t;
+    if (h.u) h.u[i] = u;
+    if (h.v) h.v[i] = v;
+    if (h.prim) h.prim[i] = I.prim_of[prim];
+    if (h.fan) h.fan[i] = I.fan_of[prim];
+  };
+  const auto single = [&](std::size_t i, RTCRayHit& rh) {
+    rh.ray.org_x = r.org_x[i], rh.ray.org_y = r.org_y[i], rh.ray.org_z = r.org_z[i];
+    rh.ray.dir_x = r.dir_x[i], rh.ray.dir_y = r.dir_y[i], rh.ray.dir_z = r.dir_z[i];
+    rh.ray.tnear = r.tnear[i], rh.ray.tfar = r.tfar[i];
+    rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  };
+  switch (api) {
+    case Api::one:
+      for (std::size_t i = 0; i < r.count; ++i) {
+        RTCRayHit rh;
+        single(i, rh);
+        rtcIntersect1(I.scene, &ctx, &rh);
+        store(i, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
+      }
+      break;
+    case Api::stream: {
+      ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      constexpr std::size_t chunk = 256;
+      std::vector<RTCRayHit> rh(chunk);
+      for (std::size_t b = 0; b < r.count; b += chunk) {
+        const std::size_t n = std::min(chunk, r.count - b);
+        for (std::size_t j = 0; j < n; ++j) single(b + j, rh[j]);
+        rtcIntersect1M(I.scene, &ctx, rh.data(), static_cast<unsigned>(n), sizeof(RTCRayHit));
+        for (std::size_t j = 0; j < n; ++j)
+          store(b + j, rh[j].hit.geomID, rh[j].hit.primID, rh[j].ray.tfar, rh[j].hit.u, rh[j].hit.v);
+      }
+      break;
+    }
+    case Api::four:
+    case Api::eight:
+    case Api::sixteen: {
+      const std::size_t K = api == Api::four ? 4 : (api == Api::eight ? 8 : 16);
+      for (std::size_t b = 0; b < r.count; b += K) {
+        const std::size_t n = std::min(K, r.count - b);
+        alignas(64) int valid[16];
+        const auto finish = [&](auto& rh) {
+          for (std::size_t j = 0; j < n; ++j)
+            store(b + j, rh.hit.geomID[j], rh.hit.primID[j], rh.ray.tfar[j], rh.hit.u[j], rh.hit.v[j]);
+        };
+        if (K == 4) {
+          alignas(16) RTCRayHit4 rh;
+          fill_packet(rh, valid, r, b, n, 4);
+          rtcIntersect4(valid, I.scene, &ctx, &rh);
+          finish(rh);
+        } else if (K == 8) {
+          alignas(32) RTCRayHit8 rh;
+          fill_packet(rh, valid, r, b, n, 8);
+          rtcIntersect8(valid, I.scene, &ctx, &rh);
+          finish(rh);
+        } else {
+          alignas(64) RTCRayHit16 rh;
+          fill_packet(rh, valid, r, b, n, 16);
+          rtcIntersect16(valid, I.scene, &ctx, &rh);
+          finish(rh);
+        }
+      }
+      break;
+    }
+  }
+}
+
+void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  if (api == Api::one) {
+    for (std::size_t i = 0; i < r.count; ++i) {
+      RTCRay ray;
+      ray.org_x = r.org_x[i], ray.org_y = r.org_y[i], ray.org_z = r.org_z[i];
+      ray.dir_x = r.dir_x[i], ray.dir_y = r.dir_y[i], ray.dir_z = r.dir_z[i];
+      ray.tnear = r.tnear[i], ray.tfar = r.tfar[i], ray.time = 0, ray.mask = 0xffffffffu, ray.id = 0, ray.flags = 0;
+      rtcOccluded1(impl_->scene, &ctx, &ray);
+      out[i] = ray.tfar == -inf ? 1 : 0;
+    }
+    return;
+  }
+  for (std::size_t b = 0; b < r.count; b += 16) {
+    const std::size_t n = std::min<std::size_t>(16, r.count - b);
+    alignas(64) int valid[16];
+    alignas(64) RTCRay16 ray;
+    for (std::size_t j = 0; j < 16; ++j) {
+      const std::size_t i = b + (j < n ? j : 0);
+      valid[j] = j < n ? -1 : 0;
+      ray.org_x[j] = r.org_x[i], ray.org_y[j] = r.org_y[i], ray.org_z[j] = r.org_z[i];
+      ray.dir_x[j] = r.dir_x[i], ray.dir_y[j] = r.dir_y[i], ray.dir_z[j] = r.dir_z[i];
+      ray.tnear[j] = r.tnear[i], ray.tfar[j] = r.tfar[i], ray.time[j] = 0, ray.mask[j] = 0xffffffffu;
+      ray.id[j] = 0, ray.flags[j] = 0;
+    }
+    rtcOccluded16(valid, impl_->scene, &ctx, &ray);
+    for (std::size_t j = 0; j < n; ++j) out[b + j] = ray.tfar[j] == -inf ? 1 : 0;
+  }
+}
+
+}  // namespace polyhit::embree

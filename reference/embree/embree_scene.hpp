@@ -1,0 +1,69 @@
+// reference/embree/embree_scene.hpp: Embree 3 on the same scenes as polyhit, with its hits
+// mapped back into polyhit's HitView.
+//
+// Embree's default triangle test is Moller-Trumbore with tnear < t <= tfar (tnear is
+// exclusive) and an approximate reciprocal; RTC_SCENE_FLAG_ROBUST switches to a Plucker
+// test with a tolerance, inclusive at both ends. The fuzz compares on polyhit's inclusive
+// rule and calls every disagreement at t == tnear exactly a `boundary` case.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "polyhit/types.hpp"
+#include "scenes/scenes.hpp"
+
+namespace polyhit::embree {
+
+enum class Mode { normal, robust };
+enum class Api { one, four, eight, sixteen, stream };  // rtcIntersect1/4/8/16, rtcIntersect1M
+
+const char* to_string(Mode m);  // "default", "robust"
+const char* to_string(Api a);   // "1", "4", "8", "16", "1M"
+bool parse(const std::string& s, Mode& m);
+bool parse(const std::string& s, Api& a);
+
+// The process's one Embree device (threads=1). `isa` ("", "sse2", "sse4.2", "avx",
+// "avx2", "avx512") forces Embree's ISA; the first call fixes it for the process.
+void init_device(const std::string& isa = "");
+
+// How polyhit primitives become Embree primitives.
+//   triangles: one RTC triangle each.
+//   polygons:  convex ones as a fan from vertex 0, concave simple ones by ear clipping;
+//              prim_of maps every Embree triangle back to its polygon, fan_of to the fan
+//              triangle (meaningful for convex polygons). Self-intersecting polygons are
+//              left out: the oracle alone judges them.
+//   quads:     4-gons as RTC quads (only for all-quad meshes).
+enum class Shape { triangles, polygons, quads };
+
+class Scene {
+ public:
+  Scene(const scenes::Mesh& mesh, Shape shape, Mode mode);
+  ~Scene();
+  Scene(Scene&&) noexcept;
+  Scene& operator=(Scene&&) noexcept;
+
+  // Closest hit, into polyhit's convention (prim = no_hit and t = inf on a miss).
+  void intersect(const RayView& rays, const HitView& hits, Api api) const;
+  // Any hit (rtcOccluded1 for Api::one, rtcOccluded16 otherwise).
+  void occluded(const RayView& rays, std::span<std::uint8_t> out, Api api) const;
+
+  // Polygons Embree was given (false: self-intersecting, or degenerate, so left out).
+  const std::vector<bool>& included() const { return included_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<bool> included_;
+};
+
+// Ear clipping of a simple polygon in its dominant-axis projection. Returns triangles as
+// vertex positions in the polygon, or nothing when the polygon is not simple.
+std::vector<std::array<std::uint32_t, 3>> ear_clip(const std::vector<Vec3>& polygon);
+// True when no two non-adjacent edges of the projected polygon intersect.
+bool is_simple(const std::vector<Vec3>& polygon);
+
+}  // namespace polyhit::embree

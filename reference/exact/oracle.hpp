@@ -1,0 +1,75 @@
+// reference/exact/oracle.hpp: the judge. Exact rational arithmetic (CGAL's
+// Exact_predicates_exact_constructions_kernel) on the float inputs, with no tolerance.
+// It shares no code with kernels/ and is written for trust, not speed.
+//
+// Triangles: the ray's line against each edge, by the exact sign of the triple product
+// det(A - o, B - o, d) (the orientation of the line about the edge); inside, on an edge, on
+// a vertex, or outside; the exact t = (A - o).n / (d.n) and u, v.
+// Polygons: the winding number of the polygon about the ray's line, from exact
+// orientations in the plane orthogonal to d; the exact t at the polygon's plane as the
+// soup defines it (the float Newell normal n and offset k: n.x = k).
+//
+// Rounding to float for comparisons: exact value -> CGAL interval (to_interval, tight
+// after exact evaluation) -> both ends rounded to float; when they differ, the exact value
+// is compared with the midpoint of the two floats (exactly) and rounded to nearest-even.
+// That is one correct rounding of the exact rational.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polyhit/types.hpp"
+
+namespace polyhit::exact {
+
+struct Ray {
+  Vec3 o, d;
+  float tnear, tfar;
+};
+
+enum class Where { outside, inside, edge, vertex, degenerate };
+const char* to_string(Where w);
+
+// One primitive the ray's line meets (inside or on its boundary) within tnear <= t <= tfar.
+struct Hit {
+  std::uint32_t prim;
+  Where where;          // triangles: inside, edge or vertex; polygons: inside or edge (any boundary)
+  int winding;          // polygons: the winding number about the line (0 on the boundary)
+  float t;              // correctly rounded
+  double u, v;          // triangles: barycentrics of v1, v2 (rounded to double)
+  bool t_at_range_end;  // t == tnear or t == tfar exactly
+  bool front;           // d.n < 0
+};
+
+struct RayResult {
+  bool valid = true;      // false for the rays every test must miss (NaN, inf, zero d, tnear > tfar)
+  std::vector<Hit> hits;  // sorted by exact t, then prim
+  // the first hit, and whether the tie rule decides it: a boundary point, t exactly at
+  // tnear/tfar, or another hit at exactly the same t
+  int closest = -1;
+  bool closest_is_tie = false;
+};
+
+enum class FillRule { nonzero, even_odd };
+
+RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ray& ray, bool cull = false);
+
+struct Polygon {
+  std::vector<Vec3> vertices;
+  Vec3 normal;  // the plane n.x = k (as the soup has it)
+  float k;
+};
+// With `convex_only`, a polygon counts as hit where the winding is nonzero (convex
+// polygons have winding 0 or +-1, so both rules agree).
+RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull = false);
+
+// The oracle's view of one ray against one triangle, for --replay diagnoses.
+std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray);
+std::string describe_polygon(const Polygon& poly, const Ray& ray);
+
+// Distance between two floats in units in the last place (0 for equal; large for inf).
+std::uint32_t ulp_distance(float a, float b);
+
+}  // namespace polyhit::exact

@@ -1,1 +1,4 @@
-# Benchmarks: see issue 5 (polyhit-bench).
+# polyhit-bench: Google Benchmark, polyhit against Embree in the same binary.
+add_executable(polyhit-bench polyhit_bench.cpp workloads.cpp)
+target_include_directories(polyhit-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyhit-bench PRIVATE polyhit_embree benchmark::benchmark)

@@ -9,10 +9,6 @@ add_library(polyhit_io STATIC io/obj.cpp io/rays_csv.cpp)
 target_include_directories(polyhit_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_io PUBLIC polyhit_scenes)
 
-if(POLYHIT_BUILD_TOOLS OR POLYHIT_BUILD_TESTS)
-  add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp)
-  target_link_libraries(polyhit PRIVATE polyhit_io CLI11::CLI11)
-endif()
 
 add_library(polyhit_embree STATIC embree/embree_scene.cpp)
 target_include_directories(polyhit_embree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,3 +17,11 @@ target_link_libraries(polyhit_embree PUBLIC polyhit_scenes PRIVATE embree)
 add_library(polyhit_exact STATIC exact/oracle.cpp)
 target_include_directories(polyhit_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_exact PUBLIC polyhit::kernels PRIVATE CGAL::CGAL)
+
+add_library(polyhit_fuzz STATIC fuzz/workloads.cpp fuzz/fuzz.cpp fuzz/replay.cpp)
+target_include_directories(polyhit_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyhit_fuzz PUBLIC polyhit_embree polyhit_exact PRIVATE nlohmann_json::nlohmann_json
+                      $<BUILD_INTERFACE:xsimd> Threads::Threads)
+
+add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp cli/fuzz.cpp)
+target_link_libraries(polyhit PRIVATE polyhit_io polyhit_fuzz CLI11::CLI11)

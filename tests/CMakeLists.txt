@@ -98,3 +98,25 @@ add_test(NAME find_package_consumer
 add_test(NAME isa_symbols_are_private
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:polyhit_kernels>,|>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/isa_symbols.cmake)
+
+# A short fuzz against Embree (the sanitizer build runs a tenth of it).
+if(POLYHIT_SANITIZE)
+  set(fuzz_rays_triangles 5000)
+  set(fuzz_rays_polygons 2000)
+else()
+  set(fuzz_rays_triangles 50000)
+  set(fuzz_rays_polygons 20000)
+endif()
+foreach(prims triangles polygons)
+  add_test(NAME fuzz_${prims}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:polyhit> -DPRIMS=${prims} -DRAYS=${fuzz_rays_${prims}}
+                   -DJSON=${CMAKE_CURRENT_BINARY_DIR}/fuzz_${prims}.json -DREPRO=${CMAKE_CURRENT_BINARY_DIR}/fuzz_${prims}.repro
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_check.cmake)
+endforeach()
+
+# The libFuzzer target (clang only): cmake -DPOLYHIT_LIBFUZZER=ON with CXX=clang++.
+if(POLYHIT_LIBFUZZER)
+  add_executable(polyhit_libfuzzer libfuzzer/fuzz_target.cpp)
+  target_link_libraries(polyhit_libfuzzer PRIVATE polyhit_io)
+  target_link_options(polyhit_libfuzzer PRIVATE -fsanitize=fuzzer)
+endif()

@@ -102,8 +102,8 @@ TEST(SoupErrors, NamesRoundTripAndUnknownNamesAreRefused) {
 TEST(SoupErrors, BytesPerPrimitiveCountWhatEachTestStores) {
   EXPECT_EQ(bytes_per_primitive(TriangleTest::watertight), 36u);       // three vertices
   EXPECT_EQ(bytes_per_primitive(TriangleTest::moller_trumbore), 48u);  // v0, two edges, the normal
-  EXPECT_EQ(bytes_per_primitive(TriangleTest::barycentric), 56u);      // vertices, plane, 1/n.n
-  EXPECT_EQ(bytes_per_primitive(TriangleTest::halfspace), 65u);        // plane, 2D vertices and edges, axis
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::barycentric), 52u);      // A, two edges, n, 1/n.n
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::halfspace), 65u);        // A, n, 2D vertices and edges, axis
   const PolygonSoup soup = make_polygons({square});
   for (PolygonTest t : all_polygon_tests) EXPECT_GT(bytes_per_primitive(soup, t), 0u) << to_string(t);
 }

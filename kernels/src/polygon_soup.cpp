@@ -147,7 +147,7 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     }
     Plane pl;
     pl.normal = {float(nrm[0]), float(nrm[1]), float(nrm[2])};
-    pl.k = float(nrm[0] * c[0] + nrm[1] * c[1] + nrm[2] * c[2]);
+    pl.centre = {float(c[0]), float(c[1]), float(c[2])};
     pl.length = float(length);
     pl.axis = dominant_axis(pl.normal.x, pl.normal.y, pl.normal.z);
     pl.counter_clockwise = component(pl.normal, pl.axis) >= 0.f;
@@ -173,7 +173,8 @@ const detail::Prepared& PolygonSoup::prepared(PolygonTest test) const {
     geometry.reserve(size());
     for (std::size_t f = 0; f < size(); ++f) {
       const Plane& p = planes_[f];
-      geometry.push_back({polygon(f), {p.normal.x, p.normal.y, p.normal.z}, p.k, p.length, p.axis, p.counter_clockwise});
+      geometry.push_back({polygon(f), {p.normal.x, p.normal.y, p.normal.z}, {p.centre.x, p.centre.y, p.centre.z},
+                          p.length, p.axis, p.counter_clockwise});
     }
     switch (test) {
       case PolygonTest::winding_angle: pack_all<polygon::WindingAngle>(geometry, out); break;

@@ -13,6 +13,16 @@ namespace polyhit {
 
 namespace {
 
+// Zero area: (B - A) x (C - A) is exactly 0 in double (the float differences are exact in
+// double unless their exponents are over 29 apart). Such triangles are packed as all
+// zeros, which every test rejects (den = 0, n = 0, or all edge functions 0); without
+// this, the shear of watertight could round three collinear points into a sliver.
+bool zero_area(const std::array<Vec3, 3>& p) {
+  const double e1[3] = {double(p[1].x) - p[0].x, double(p[1].y) - p[0].y, double(p[1].z) - p[0].z};
+  const double e2[3] = {double(p[2].x) - p[0].x, double(p[2].y) - p[0].y, double(p[2].z) - p[0].z};
+  return e1[1] * e2[2] - e1[2] * e2[1] == 0 && e1[2] * e2[0] - e1[0] * e2[2] == 0 && e1[0] * e2[1] - e1[1] * e2[0] == 0;
+}
+
 template <class Method>
 void pack_all(const std::vector<std::array<Vec3, 3>>& corners, detail::Prepared& out) {
   out.head_floats = Method::field_count;
@@ -23,8 +33,10 @@ void pack_all(const std::vector<std::array<Vec3, 3>>& corners, detail::Prepared&
   out.key.resize(corners.size());
   out.count.assign(corners.size(), 0);
   out.slot_offset.assign(corners.size(), 0);
+  static const std::array<Vec3, 3> nothing{};
   for (std::size_t i = 0; i < corners.size(); ++i) {
-    out.key[i] = static_cast<std::int8_t>(Method::pack(corners[i], out.head.data() + i * Method::field_count));
+    const auto& tri = zero_area(corners[i]) ? nothing : corners[i];
+    out.key[i] = static_cast<std::int8_t>(Method::pack(tri, out.head.data() + i * Method::field_count));
   }
 }
 

@@ -8,5 +8,6 @@ namespace polyhit::cli {
 void add_trace(CLI::App& app);
 void add_info(CLI::App& app);
 void add_demo(CLI::App& app);
+void add_fuzz(CLI::App& app);
 
 }  // namespace polyhit::cli

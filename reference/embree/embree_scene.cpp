@@ -38,6 +38,14 @@ void project(const std::vector<Vec3>& p, std::vector<double>& x, std::vector<dou
   for (const Vec3& v : p) x.push_back(component(v, (axis + 1) % 3)), y.push_back(component(v, (axis + 2) % 3));
 }
 
+// Embree's own precondition (RayK::valid, asserted in Debian's build): finite origin and
+// direction components, and tnear, tfar not NaN. Other rays are not sent; they miss.
+bool accepted(const RayView& r, std::size_t i) {
+  const auto fin = [](float x) { return std::abs(x) <= 1.844674352395373e18f; };  // Embree's FLT_LARGE
+  return fin(r.org_x[i]) && fin(r.org_y[i]) && fin(r.org_z[i]) && fin(r.dir_x[i]) && fin(r.dir_y[i]) &&
+         fin(r.dir_z[i]) && !std::isnan(r.tnear[i]) && !std::isnan(r.tfar[i]);
+}
+
 double cross(double ax, double ay, double bx, double by, double cx, double cy) {
   return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
 }
@@ -205,7 +213,7 @@ template <class RH>
 void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::size_t n, std::size_t K) {
   for (std::size_t j = 0; j < K; ++j) {
     const std::size_t i = base + (j < n ? j : 0);
-    valid[j] = j < n ? -1 : 0;
+    valid[j] = j < n && accepted(r, i) ? -1 : 0;
     rh.ray.org_x[j] = r.org_x[i], rh.ray.org_y[j] = r.org_y[i], rh.ray.org_z[j] = r.org_z[i];
     rh.ray.dir_x[j] = r.dir_x[i], rh.ray.dir_y[j] = r.dir_y[i], rh.ray.dir_z[j] = r.dir_z[i];
     rh.ray.tnear[j] = r.tnear[i], rh.ray.tfar[j] = r.tfar[i];
@@ -251,7 +259,7 @@ void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
       for (std::size_t i = 0; i < r.count; ++i) {
         RTCRayHit rh;
         single(i, rh);
-        rtcIntersect1(I.scene, &ctx, &rh);
+        if (accepted(r, i)) rtcIntersect1(I.scene, &ctx, &rh);
         store(i, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
       }
       break;
@@ -261,7 +269,12 @@ void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
       std::vector<RTCRayHit> rh(chunk);
       for (std::size_t b = 0; b < r.count; b += chunk) {
         const std::size_t n = std::min(chunk, r.count - b);
-        for (std::size_t j = 0; j < n; ++j) single(b + j, rh[j]);
+        for (std::size_t j = 0; j < n; ++j) {
+          single(b + j, rh[j]);
+          // a ray Embree would reject becomes one it never hits: tnear > tfar
+          if (!accepted(r, b + j)) rh[j].ray.org_x = rh[j].ray.org_y = rh[j].ray.org_z = 0, rh[j].ray.dir_x = 1,
+                                   rh[j].ray.dir_y = rh[j].ray.dir_z = 0, rh[j].ray.tnear = 1, rh[j].ray.tfar = 0;
+        }
         rtcIntersect1M(I.scene, &ctx, rh.data(), static_cast<unsigned>(n), sizeof(RTCRayHit));
         for (std::size_t j = 0; j < n; ++j)
           store(b + j, rh[j].hit.geomID, rh[j].hit.primID, rh[j].ray.tfar, rh[j].hit.u, rh[j].hit.v);
@@ -310,7 +323,7 @@ void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) con
       ray.org_x = r.org_x[i], ray.org_y = r.org_y[i], ray.org_z = r.org_z[i];
       ray.dir_x = r.dir_x[i], ray.dir_y = r.dir_y[i], ray.dir_z = r.dir_z[i];
       ray.tnear = r.tnear[i], ray.tfar = r.tfar[i], ray.time = 0, ray.mask = 0xffffffffu, ray.id = 0, ray.flags = 0;
-      rtcOccluded1(impl_->scene, &ctx, &ray);
+      if (accepted(r, i)) rtcOccluded1(impl_->scene, &ctx, &ray);
       out[i] = ray.tfar == -inf ? 1 : 0;
     }
     return;
@@ -321,7 +334,7 @@ void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) con
     alignas(64) RTCRay16 ray;
     for (std::size_t j = 0; j < 16; ++j) {
       const std::size_t i = b + (j < n ? j : 0);
-      valid[j] = j < n ? -1 : 0;
+      valid[j] = j < n && accepted(r, i) ? -1 : 0;
       ray.org_x[j] = r.org_x[i], ray.org_y[j] = r.org_y[i], ray.org_z[j] = r.org_z[i];
       ray.dir_x[j] = r.dir_x[i], ray.dir_y[j] = r.dir_y[i], ray.dir_z[j] = r.dir_z[i];
       ray.tnear[j] = r.tnear[i], ray.tfar[j] = r.tfar[i], ray.time[j] = 0, ray.mask[j] = 0xffffffffu;

@@ -5,6 +5,9 @@
 // exclusive) and an approximate reciprocal; RTC_SCENE_FLAG_ROBUST switches to a Plucker
 // test with a tolerance, inclusive at both ends. The fuzz compares on polyhit's inclusive
 // rule and calls every disagreement at t == tnear exactly a `boundary` case.
+//
+// Rays Embree itself rejects (a non-finite origin or direction component, a NaN tnear or
+// tfar: its RayK::valid, asserted in Debian's build) are not sent to it and miss.
 #pragma once
 
 #include <cstdint>

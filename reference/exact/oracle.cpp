@@ -1,8 +1,10 @@
 #include "oracle.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <optional>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -69,6 +71,29 @@ struct Candidate {
   FT t;
 };
 
+// Distance (double) from the point where the ray meets the face's plane to the face's
+// boundary, over the face's size; inf when the plane is not met in range.
+double margin_of(const std::vector<Vec3>& face, const Vec3& normal, const Vec3& c, const Ray& r) {
+  const double nd = double(normal.x) * r.d.x + double(normal.y) * r.d.y + double(normal.z) * r.d.z;
+  if (nd == 0) return std::numeric_limits<double>::infinity();
+  const double t = (double(normal.x) * (double(c.x) - r.o.x) + double(normal.y) * (double(c.y) - r.o.y) +
+                    double(normal.z) * (double(c.z) - r.o.z)) / nd;
+  if (!(t >= r.tnear && t <= r.tfar)) return std::numeric_limits<double>::infinity();
+  const double p[3] = {r.o.x + t * r.d.x, r.o.y + t * r.d.y, r.o.z + t * r.d.z};
+  double best = std::numeric_limits<double>::infinity(), size = 0;
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const Vec3 &a = face[i], &b = face[(i + 1) % face.size()];
+    const double e[3] = {double(b.x) - a.x, double(b.y) - a.y, double(b.z) - a.z};
+    const double q[3] = {p[0] - a.x, p[1] - a.y, p[2] - a.z};
+    const double ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    const double s = ee > 0 ? std::clamp((q[0] * e[0] + q[1] * e[1] + q[2] * e[2]) / ee, 0.0, 1.0) : 0.0;
+    const double d[3] = {q[0] - s * e[0], q[1] - s * e[1], q[2] - s * e[2]};
+    best = std::min(best, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+    size = std::max(size, std::sqrt(ee));
+  }
+  return size > 0 ? best / size : 0.0;
+}
+
 RayResult finish(std::vector<Candidate>& c) {
   std::sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) {
     const auto cmp = CGAL::compare(a.t, b.t);
@@ -81,12 +106,71 @@ RayResult finish(std::vector<Candidate>& c) {
     const Hit& h = c[0].hit;
     r.closest_is_tie = h.where != Where::inside || h.t_at_range_end ||
                        (c.size() > 1 && CGAL::compare(c[0].t, c[1].t) == CGAL::EQUAL);
+    if (c.size() > 1) {
+      const double a = c[0].hit.t, b = c[1].hit.t;
+      r.t_gap = std::abs(b - a) / std::max({std::abs(a), std::abs(b), 1e-30});
+    }
   }
   return r;
 }
 
 // sign of det(a, b, d): the orientation of the ray's line about the edge a -> b (a, b relative to o)
 int side(const V3& a, const V3& b, const V3& d) { return static_cast<int>(CGAL::orientation(a, b, d)); }
+
+// The fast path of the polygon oracle: the same signs from CGAL's exact (statically
+// filtered) orientation predicate on double points, with no constructions. It needs o + d
+// and o + e1 to be exact in double (checked); it gives up (nullopt) on any zero sign,
+// where the exact path decides the boundary.
+using EP = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = EP::Point_3;
+
+bool exact_sum(double a, double b, double& s) {
+  s = a + b;
+  return s - a == b && s - b == a;
+}
+
+struct FastFrame {
+  bool ok = false;
+  P3 o, od, oe1;
+};
+
+FastFrame fast_frame(const Ray& r, const V3& axis) {
+  FastFrame f;
+  // e1 = d x axis: with a unit axis its components are +-d components or 0, exact in double
+  const double ax = CGAL::to_double(axis.x()), ay = CGAL::to_double(axis.y()), az = CGAL::to_double(axis.z());
+  const double e1[3] = {r.d.y * az - r.d.z * ay, r.d.z * ax - r.d.x * az, r.d.x * ay - r.d.y * ax};
+  double a[3], b[3];
+  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+  for (int k = 0; k < 3; ++k)
+    if (!exact_sum(o[k], d[k], a[k]) || !exact_sum(o[k], e1[k], b[k])) return f;
+  f.o = P3(o[0], o[1], o[2]), f.od = P3(a[0], a[1], a[2]), f.oe1 = P3(b[0], b[1], b[2]);
+  f.ok = true;
+  return f;
+}
+
+// Winding number of the polygon about the ray's line, or nullopt where a sign is 0.
+std::optional<int> fast_winding(const std::vector<Vec3>& poly, const FastFrame& f) {
+  const std::size_t m = poly.size();
+  std::vector<P3> v(m);
+  std::vector<int> ys(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    v[i] = P3(poly[i].x, poly[i].y, poly[i].z);
+    // y_i = (v_i - o) . (d x e1) = det(v_i - o, d, e1), with e1 = d x axis
+    ys[i] = static_cast<int>(CGAL::orientation(f.o, v[i], f.od, f.oe1));
+    if (ys[i] == 0) return std::nullopt;
+  }
+  int w = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = (i + 1) % m;
+    if ((ys[i] > 0) == (ys[j] > 0)) continue;  // no crossing of the line y = 0
+    // the 2D cross x_i y_j - y_i x_j has the sign of det(v_i - o, v_j - o, d)
+    const int c = static_cast<int>(CGAL::orientation(f.o, v[i], v[j], f.od));
+    if (c == 0) return std::nullopt;
+    if (ys[j] > 0 && c > 0) ++w;
+    if (ys[j] < 0 && c < 0) --w;
+  }
+  return w;
+}
 
 }  // namespace
 
@@ -116,7 +200,16 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
   if (!ray_valid(ray)) return RayResult{false, {}, -1, false};
   const V3 o = vec(ray.o), d = vec(ray.d);
   std::vector<Candidate> found;
+  double margin = std::numeric_limits<double>::infinity();
   for (std::uint32_t p = 0; p < tris.size(); ++p) {
+    {
+      const Vec3 &A = tris[p][0], &B = tris[p][1], &C = tris[p][2];
+      const double e1[3] = {double(B.x) - A.x, double(B.y) - A.y, double(B.z) - A.z};
+      const double e2[3] = {double(C.x) - A.x, double(C.y) - A.y, double(C.z) - A.z};
+      const double nn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+      const Vec3 nf{float(nn[0]), float(nn[1]), float(nn[2])};
+      margin = std::min(margin, margin_of({A, B, C}, nf, A, ray));
+    }
     const V3 a = vec(tris[p][0]) - o, b = vec(tris[p][1]) - o, c = vec(tris[p][2]) - o;
     // the line's orientation about each edge
     const int sab = side(a, b, d), sbc = side(b, c, d), sca = side(c, a, d);
@@ -138,7 +231,9 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
           CGAL::to_double(V / sum), CGAL::to_double(W / sum), at_end, CGAL::is_negative(nd)};
     found.push_back({h, t});
   }
-  return finish(found);
+  RayResult result = finish(found);
+  result.margin = margin;
+  return result;
 }
 
 RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull) {
@@ -149,40 +244,48 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
                       ? V3(1, 0, 0)
                       : (std::abs(ray.d.y) <= std::abs(ray.d.z) ? V3(0, 1, 0) : V3(0, 0, 1));
   const V3 e1 = CGAL::cross_product(d, axis), e2 = CGAL::cross_product(d, e1);
+  const FastFrame frame = fast_frame(ray, axis);
   std::vector<Candidate> found;
+  double margin = std::numeric_limits<double>::infinity();
   for (std::uint32_t p = 0; p < polys.size(); ++p) {
     const Polygon& poly = polys[p];
+    margin = std::min(margin, margin_of(poly.vertices, poly.normal, poly.centre, ray));
     const V3 n = vec(poly.normal);
     const FT nd = n * d;
     if (CGAL::is_zero(nd)) continue;
     if (cull && CGAL::is_positive(nd)) continue;
-    const FT t = (FT(double(poly.k)) - n * o) / nd;
+    const FT t = (n * (vec(poly.centre) - o)) / nd;
     bool at_end = false;
     if (!in_range(t, ray, at_end)) continue;
-    // winding number of the projected polygon about the origin (Sunday's crossing rule)
-    const std::size_t m = poly.vertices.size();
-    std::vector<FT> x(m), y(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      const V3 q = vec(poly.vertices[i]) - o;
-      x[i] = q * e1, y[i] = q * e2;
-    }
     int winding = 0;
     bool boundary = false;
-    for (std::size_t i = 0; i < m && !boundary; ++i) {
-      const std::size_t j = (i + 1) % m;
-      const FT cross = x[i] * y[j] - y[i] * x[j];  // > 0: the origin is left of i -> j
-      // the origin on the closed segment i -> j
-      if (CGAL::is_zero(cross) && CGAL::compare(CGAL::min(x[i], x[j]), FT(0)) != CGAL::LARGER &&
-          CGAL::compare(CGAL::max(x[i], x[j]), FT(0)) != CGAL::SMALLER &&
-          CGAL::compare(CGAL::min(y[i], y[j]), FT(0)) != CGAL::LARGER &&
-          CGAL::compare(CGAL::max(y[i], y[j]), FT(0)) != CGAL::SMALLER) {
-        boundary = true;
-        break;
+    const std::optional<int> fast = frame.ok ? fast_winding(poly.vertices, frame) : std::nullopt;
+    if (fast) {
+      winding = *fast;
+    } else {
+      // winding number of the projected polygon about the origin (Sunday's crossing rule)
+      const std::size_t m = poly.vertices.size();
+      std::vector<FT> x(m), y(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        const V3 q = vec(poly.vertices[i]) - o;
+        x[i] = q * e1, y[i] = q * e2;
       }
-      if (!CGAL::is_positive(y[i])) {
-        if (CGAL::is_positive(y[j]) && CGAL::is_positive(cross)) ++winding;  // upward, origin left
-      } else if (!CGAL::is_positive(y[j]) && CGAL::is_negative(cross)) {
-        --winding;  // downward, origin right
+      for (std::size_t i = 0; i < m && !boundary; ++i) {
+        const std::size_t j = (i + 1) % m;
+        const FT cross = x[i] * y[j] - y[i] * x[j];  // > 0: the origin is left of i -> j
+        // the origin on the closed segment i -> j
+        if (CGAL::is_zero(cross) && CGAL::compare(CGAL::min(x[i], x[j]), FT(0)) != CGAL::LARGER &&
+            CGAL::compare(CGAL::max(x[i], x[j]), FT(0)) != CGAL::SMALLER &&
+            CGAL::compare(CGAL::min(y[i], y[j]), FT(0)) != CGAL::LARGER &&
+            CGAL::compare(CGAL::max(y[i], y[j]), FT(0)) != CGAL::SMALLER) {
+          boundary = true;
+          break;
+        }
+        if (!CGAL::is_positive(y[i])) {
+          if (CGAL::is_positive(y[j]) && CGAL::is_positive(cross)) ++winding;  // upward, origin left
+        } else if (!CGAL::is_positive(y[j]) && CGAL::is_negative(cross)) {
+          --winding;  // downward, origin right
+        }
       }
     }
     const bool inside = rule == FillRule::nonzero ? winding != 0 : (winding % 2) != 0;
@@ -191,7 +294,9 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
           CGAL::is_negative(nd)};
     found.push_back({h, t});
   }
-  return finish(found);
+  RayResult result = finish(found);
+  result.margin = margin;
+  return result;
 }
 
 std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray) {

@@ -7,7 +7,7 @@
 // a vertex, or outside; the exact t = (A - o).n / (d.n) and u, v.
 // Polygons: the winding number of the polygon about the ray's line, from exact
 // orientations in the plane orthogonal to d; the exact t at the polygon's plane as the
-// soup defines it (the float Newell normal n and offset k: n.x = k).
+// soup defines it (the float Newell normal n through the float centroid c: n.(x - c) = 0).
 //
 // Rounding to float for comparisons: exact value -> CGAL interval (to_interval, tight
 // after exact evaluation) -> both ends rounded to float; when they differ, the exact value
@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,13 @@ struct RayResult {
   // tnear/tfar, or another hit at exactly the same t
   int closest = -1;
   bool closest_is_tie = false;
+  // How clear the case is, in double (not exact): the smallest distance, over every
+  // primitive whose plane the ray meets in range, from that point to the primitive's
+  // boundary over the primitive's size; and the relative gap in t between the first two
+  // hits (inf with fewer than two). Float tests may differ from each other where these are
+  // tiny; the fuzz's agreement threshold applies where both are >= 10^-4.
+  double margin = std::numeric_limits<double>::infinity();
+  double t_gap = std::numeric_limits<double>::infinity();
 };
 
 enum class FillRule { nonzero, even_odd };
@@ -58,8 +66,8 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
 
 struct Polygon {
   std::vector<Vec3> vertices;
-  Vec3 normal;  // the plane n.x = k (as the soup has it)
-  float k;
+  Vec3 normal;  // the plane n.(x - c) = 0, as the soup has it
+  Vec3 centre;
 };
 // With `convex_only`, a polygon counts as hit where the winding is nonzero (convex
 // polygons have winding 0 or +-1, so both rules agree).

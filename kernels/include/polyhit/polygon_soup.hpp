@@ -23,8 +23,8 @@ inline constexpr float default_planarity_tolerance = 1e-3f;
 // Face f has the vertices positions[indices[offsets[f]]] ... positions[indices[offsets[f+1]-1]],
 // in order; offsets has one more element than there are faces and starts at 0.
 //
-// The plane of a polygon is its Newell normal n (computed in double, then rounded)
-// through the vertex centroid c: n.x = n.c. Where the Newell normal nearly vanishes
+// The plane of a polygon is its Newell normal n through its vertex centroid c, both
+// computed in double and rounded to float: n.(x - c) = 0. Where the Newell normal nearly vanishes
 // (|n| < 10^-3 of the sum of |(V_i - c) x (V_{i+1} - c)|: a bowtie whose lobes cancel),
 // n is instead the sum of those terms with their signs aligned to the largest one. The constructor throws polyhit::Error naming
 // the face when a face has fewer than 3 vertices, an index is out of range, the offsets
@@ -46,8 +46,8 @@ class PolygonSoup {
   std::span<const Vec3> polygon(std::size_t f) const {
     return {vertices_.data() + offsets_[f], offsets_[f + 1] - offsets_[f]};
   }
-  Vec3 normal(std::size_t f) const { return planes_[f].normal; }  // the Newell normal
-  float plane_offset(std::size_t f) const { return planes_[f].k;  }  // n.x = k
+  Vec3 normal(std::size_t f) const { return planes_[f].normal; }       // the Newell normal
+  Vec3 plane_point(std::size_t f) const { return planes_[f].centre; }  // n.(x - c) = 0
   bool is_convex(std::size_t f) const { return planes_[f].convex; }
 
   void prepare(PolygonTest test) const;
@@ -56,7 +56,7 @@ class PolygonSoup {
  private:
   struct Plane {
     Vec3 normal;
-    float k;
+    Vec3 centre;
     float length;
     int axis;
     bool counter_clockwise;

@@ -14,20 +14,20 @@
 namespace polyhit::polygon {
 
 struct Crossing {
-  enum Head { nx, ny, nz, k, head_count };
-  enum Slot { lo_x, lo_y, hi_y, ex, ey, slot_count };  // edge i, from vertex i to i+1
+  enum Head { nx, ny, nz, cx, cy, cz, head_count };
+  enum Slot { lo_x, lo_y, hi_y, ex, ey, slot_count };  // edge i, from vertex i to i+1, relative to c
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = true;
   static constexpr bool reports_fan = false;
 
   static int pack(const Geometry& g, float* head, float* slots) {
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k};
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};
     for (int f = 0; f < head_count; ++f) head[f] = h[f];
     const std::size_t n = g.vertices.size();
     for (std::size_t i = 0; i <= n; ++i) {
       float ax, ay, bx, by;
-      project(g.vertices[i % n], g.axis, ax, ay);
-      project(g.vertices[(i + 1) % n], g.axis, bx, by);
+      project(relative(g.vertices[i % n], g), g.axis, ax, ay);
+      project(relative(g.vertices[(i + 1) % n], g), g.axis, bx, by);
       if (by < ay || (by == ay && bx < ax)) std::swap(ax, bx), std::swap(ay, by);
       float* s = slots + i * slot_count;
       s[lo_x] = ax, s[lo_y] = ay, s[hi_y] = by, s[ex] = bx - ax, s[ey] = by - ay;
@@ -49,16 +49,17 @@ struct Crossing {
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
     hit.t = t;
     hit.U = hit.V = F(0.f);
     hit.den = F(1.f);
     if (simd::none(valid)) return valid;
 
-    // project the hit point
+    // project the hit point, relative to c
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    const F px = r.o[i] + t * r.d[i];
-    const F py = r.o[j] + t * r.d[j];
+    const F px = oc[i] + t * r.d[i];
+    const F py = oc[j] + t * r.d[j];
 
     M odd = M(false);
     for (int e = 0; e < prim.max_count(); ++e) {

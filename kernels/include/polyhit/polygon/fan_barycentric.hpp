@@ -13,21 +13,21 @@
 namespace polyhit::polygon {
 
 struct FanBarycentric {
-  enum Head { nx, ny, nz, k, head_count };
-  // vertex i, and 1 / D(V_0 V_i V_{i+1}) for the fan triangle i-1 (0 where degenerate)
+  enum Head { nx, ny, nz, cx, cy, cz, head_count };
+  // vertex i - c, and 1 / D(V_0 V_i V_{i+1}) for the fan triangle i-1 (0 where degenerate)
   enum Slot { vx, vy, vz, inv_area, slot_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = true;
 
   static int pack(const Geometry& g, float* head, float* slots) {
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k};
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};
     for (int f = 0; f < head_count; ++f) head[f] = h[f];
     const std::size_t n = g.vertices.size();
-    const Vec3& a = g.vertices[0];
+    const Vec3 a = relative(g.vertices[0], g);
     for (std::size_t i = 0; i <= n; ++i) {
-      const Vec3& b = g.vertices[i % n];
-      const Vec3& c = g.vertices[(i + 1) % n];
+      const Vec3 b = relative(g.vertices[i % n], g);
+      const Vec3 c = relative(g.vertices[(i + 1) % n], g);
       const float e1[3] = {b.x - a.x, b.y - a.y, b.z - a.z}, e2[3] = {c.x - a.x, c.y - a.y, c.z - a.z};
       const float area = g.normal[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + g.normal[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
                          g.normal[2] * (e1[0] * e2[1] - e1[1] * e2[0]);
@@ -54,14 +54,15 @@ struct FanBarycentric {
     const auto& r = rd.ray;
     const F zero(0.f);
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
     hit.t = t;
     hit.U = hit.V = zero;
     hit.den = F(1.f);
     hit.fan = I(0);
     if (simd::none(valid)) return valid;
 
-    const F p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
+    const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
     const F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};
     F b[3] = {prim.slot(1, vx) - p[0], prim.slot(1, vy) - p[1], prim.slot(1, vz) - p[2]};
     F area_ab = simd::triple<Arch>(n, a, b);  // n.((A-P) x (B-P)), 2 D(ABP) up to |n|

@@ -2,8 +2,9 @@
 // packs it: its vertices, its plane and its 2D projection.
 //
 // The plane is the Newell normal n (twice the vector area, computed in double) through
-// the vertex centroid c: n.x = k with k = n.c. A polygon with n = 0 (zero area) is
-// kept and never hit. The projection drops the dominant axis of n and keeps
+// the vertex centroid c, both rounded to float: n.(x - c) = 0. A polygon with n = 0
+// (zero area) is kept and never hit. The tests that find the hit point work relative to
+// c, so that a polygon far from the origin keeps its digits. The projection drops the dominant axis of n and keeps
 // (axis+1, axis+2) mod 3, so its 2D area has the sign of n[axis].
 #pragma once
 
@@ -16,7 +17,7 @@ namespace polyhit::polygon {
 struct Geometry {
   std::span<const Vec3> vertices;  // n >= 3, in order, without repeating the first
   float normal[3];
-  float k;
+  float centre[3];      // c, the plane's point
   float normal_length;  // |n|
   int axis;             // dropped by the 2D projection
   bool counter_clockwise;  // in the 2D projection
@@ -26,6 +27,11 @@ struct Geometry {
 inline void project(const Vec3& v, int axis, float& x, float& y) {
   x = component(v, (axis + 1) % 3);
   y = component(v, (axis + 2) % 3);
+}
+
+// v - c, the vertex relative to the plane's point.
+inline Vec3 relative(const Vec3& v, const Geometry& g) {
+  return {v.x - g.centre[0], v.y - g.centre[1], v.z - g.centre[2]};
 }
 
 }  // namespace polyhit::polygon

@@ -16,7 +16,7 @@
 namespace polyhit::polygon {
 
 struct Halfspace {
-  enum Head { nx, ny, nz, k, v0x, v0y, head_count };
+  enum Head { nx, ny, nz, cx, cy, cz, v0x, v0y, head_count };  // v0: vertex 0 - c, projected
   // vertex i, edge i (V_{i+1} - V_i) and diagonal i (V_i - V_0); edges and diagonals
   // are negated for clockwise polygons (exact), so that inside is E >= 0 either way
   enum Slot { vx, vy, ex, ey, dx, dy, slot_count };
@@ -27,14 +27,14 @@ struct Halfspace {
   static int pack(const Geometry& g, float* head, float* slots) {
     const std::size_t n = g.vertices.size();
     float x0, y0;
-    project(g.vertices[0], g.axis, x0, y0);
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k, x0, y0};
+    project(relative(g.vertices[0], g), g.axis, x0, y0);
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2], x0, y0};
     for (int f = 0; f < head_count; ++f) head[f] = h[f];
     const float sign = g.counter_clockwise ? 1.f : -1.f;
     for (std::size_t i = 0; i <= n; ++i) {
       float ax, ay, bx, by;
-      project(g.vertices[i % n], g.axis, ax, ay);
-      project(g.vertices[(i + 1) % n], g.axis, bx, by);
+      project(relative(g.vertices[i % n], g), g.axis, ax, ay);
+      project(relative(g.vertices[(i + 1) % n], g), g.axis, bx, by);
       float* s = slots + i * slot_count;
       s[vx] = ax, s[vy] = ay;
       s[ex] = sign * (bx - ax), s[ey] = sign * (by - ay);
@@ -59,17 +59,18 @@ struct Halfspace {
     const auto& r = rd.ray;
     const F zero(0.f);
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
     hit.t = t;
     hit.U = hit.V = zero;
     hit.den = F(1.f);
     hit.fan = I(0);
     if (simd::none(valid)) return valid;
 
-    // project the hit point
+    // project the hit point, relative to c
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    const F px = r.o[i] + t * r.d[i];
-    const F py = r.o[j] + t * r.d[j];
+    const F px = oc[i] + t * r.d[i];
+    const F py = oc[j] + t * r.d[j];
     const F qx = px - prim(v0x), qy = py - prim(v0y);
 
     // edge e runs from vertex e to e+1; the fan triangle e-1 is (V_0, V_e, V_{e+1})

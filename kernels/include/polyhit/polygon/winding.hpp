@@ -22,14 +22,14 @@
 namespace polyhit::polygon {
 
 struct Winding {
-  enum Head { nx, ny, nz, k, head_count };
+  enum Head { nx, ny, nz, cx, cy, cz, head_count };
   enum Slot { vx, vy, vz, slot_count };  // vertex i; slot n repeats vertex 0
   static constexpr bool buckets_rays_by_axis = true;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
 
   static int pack(const Geometry& g, float* head, float* slots) {
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k};
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};
     for (int f = 0; f < head_count; ++f) head[f] = h[f];
     const std::size_t n = g.vertices.size();
     for (std::size_t i = 0; i <= n; ++i) {
@@ -53,7 +53,8 @@ struct Winding {
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
     hit.t = t;
     hit.U = hit.V = F(0.f);
     hit.den = F(1.f);

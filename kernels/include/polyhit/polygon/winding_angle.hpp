@@ -12,18 +12,18 @@
 namespace polyhit::polygon {
 
 struct WindingAngle {
-  enum Head { nx, ny, nz, k, nlen, head_count };
-  enum Slot { vx, vy, vz, slot_count };  // vertex i; slot n repeats vertex 0
+  enum Head { nx, ny, nz, cx, cy, cz, nlen, head_count };
+  enum Slot { vx, vy, vz, slot_count };  // vertex i - c; slot n repeats vertex 0
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
 
   static int pack(const Geometry& g, float* head, float* slots) {
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.k, g.normal_length};
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2], g.normal_length};
     for (int f = 0; f < head_count; ++f) head[f] = h[f];
     const std::size_t n = g.vertices.size();
     for (std::size_t i = 0; i <= n; ++i) {
-      const Vec3& v = g.vertices[i % n];
+      const Vec3 v = relative(g.vertices[i % n], g);
       slots[i * slot_count + vx] = v.x, slots[i * slot_count + vy] = v.y, slots[i * slot_count + vz] = v.z;
     }
     return 0;
@@ -42,13 +42,14 @@ struct WindingAngle {
     using F = typename simd::lanes<Arch>::F;
     const auto& r = rd.ray;
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
     hit.t = t;
     hit.U = hit.V = F(0.f);
     hit.den = F(1.f);
     if (simd::none(valid)) return valid;
 
-    const F p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
+    const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
     const F len = prim(nlen);
     F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};
     F sum(0.f);

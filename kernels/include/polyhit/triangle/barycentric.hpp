@@ -1,8 +1,11 @@
-// polyhit/triangle/barycentric.hpp: the lecture's method 4. Intersect the plane
-// n.x = k, then take barycentric coordinates as ratios of signed areas:
+// polyhit/triangle/barycentric.hpp: the lecture's method 4. Intersect the plane n.x = k,
+// then take barycentric coordinates as ratios of signed areas:
 //   lambda1 = D(PBC)/D(ABC),  lambda2 = D(APC)/D(ABC),  lambda3 = D(ABP)/D(ABC),
 // where D(XYZ) = n.((Y-X) x (Z-X)) / 2 is the area signed by the side of n, and
 // D(ABC) = n.n / 2. The point is inside when all three are >= 0.
+//
+// Everything is relative to A (the plane's point): P - A = (o - A) + t d, so the areas
+// keep their digits when the triangle is far from the origin.
 #pragma once
 
 #include <array>
@@ -15,8 +18,8 @@
 namespace polyhit::triangle {
 
 struct Barycentric {
-  // Stored per triangle: the vertices, the plane n.x = k with n = (B-A) x (C-A), and 1/(n.n).
-  enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, nx, ny, nz, k, inv_nn, field_count };
+  // Stored per triangle: A, B - A, C - A, n = (B-A) x (C-A), and 1/(n.n).
+  enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, nx, ny, nz, inv_nn, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
@@ -26,9 +29,8 @@ struct Barycentric {
     const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
     const float n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     const float nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-    const float values[field_count] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z,
-                                       n[0], n[1], n[2], n[0] * p[0].x + n[1] * p[0].y + n[2] * p[0].z,
-                                       nn > 0.f ? 1.f / nn : 0.f};
+    const float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
+                                       n[0],   n[1],   n[2],   nn > 0.f ? 1.f / nn : 0.f};
     for (int i = 0; i < field_count; ++i) out[i] = values[i];
     return 0;
   }
@@ -48,11 +50,13 @@ struct Barycentric {
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
     const F zero(0.f);
 
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
+    // intersect the plane through A
+    const F oa[3] = {r.o[0] - prim(ax), r.o[1] - prim(ay), r.o[2] - prim(az)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oa);
 
-    // the hit point, relative to each vertex
-    const F p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
-    const F a[3] = {prim(ax) - p[0], prim(ay) - p[1], prim(az) - p[2]};
+    // the hit point relative to A, and each vertex relative to it
+    const F p[3] = {oa[0] + t * r.d[0], oa[1] + t * r.d[1], oa[2] + t * r.d[2]};
+    const F a[3] = {simd::negate(p[0]), simd::negate(p[1]), simd::negate(p[2])};
     const F b[3] = {prim(bx) - p[0], prim(by) - p[1], prim(bz) - p[2]};
     const F c[3] = {prim(cx) - p[0], prim(cy) - p[1], prim(cz) - p[2]};
 

@@ -3,6 +3,7 @@
 // functions E_i(P) = (V_{i+1} - V_i) x (P - V_i). Inside is all E_i >= 0 once the edges
 // are oriented counter-clockwise; the E_i, normalised by their sum, are the
 // barycentric coordinates (each is twice the area of the sub-triangle opposite V_{i+2}).
+// Coordinates are relative to A, as in barycentric.hpp.
 #pragma once
 
 #include <array>
@@ -14,10 +15,10 @@
 namespace polyhit::triangle {
 
 struct Halfspace {
-  // Stored per triangle: the plane, the projected vertices a, b, c and edges
-  // e0 = b-a, e1 = c-b, e2 = a-c (negated when the projection is clockwise).
+  // Stored per triangle: A and n (the plane), the projected b - a and c - a, and the
+  // edges e0 = b-a, e1 = c-b, e2 = a-c (negated when the projection is clockwise).
   // The dropped axis is the primitive's key, uniform in every packet and SoA block.
-  enum Field { nx, ny, nz, k, a0, a1, b0, b1, c0, c1, e00, e01, e10, e11, e20, e21, field_count };
+  enum Field { ax, ay, az, nx, ny, nz, b0, b1, c0, c1, e00, e01, e10, e11, e20, e21, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = true;
   static constexpr bool reports_fan = false;
@@ -28,16 +29,16 @@ struct Halfspace {
     const float n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     const int d = polyhit::dominant_axis(n[0], n[1], n[2]);
     const int i = (d + 1) % 3, j = (d + 2) % 3;  // keeps (i, j, d) right-handed
-    const float P[3][3] = {{p[0].x, p[0].y, p[0].z}, {p[1].x, p[1].y, p[1].z}, {p[2].x, p[2].y, p[2].z}};
-    float q[3][2], e[3][2];
-    for (int v = 0; v < 3; ++v) q[v][0] = P[v][i], q[v][1] = P[v][j];
+    // the projected vertices relative to A: (0, 0), b, c
+    const float q[3][2] = {{0.f, 0.f}, {e1[i], e1[j]}, {e2[i], e2[j]}};
+    float e[3][2];
     for (int v = 0; v < 3; ++v) e[v][0] = q[(v + 1) % 3][0] - q[v][0], e[v][1] = q[(v + 1) % 3][1] - q[v][1];
     // n[d] is the projected area's sign: orient the edges counter-clockwise (negation is exact)
     if (n[d] < 0.f)
       for (auto& ev : e) ev[0] = -ev[0], ev[1] = -ev[1];
-    const float values[field_count] = {n[0], n[1], n[2], n[0] * p[0].x + n[1] * p[0].y + n[2] * p[0].z,
-                                       q[0][0], q[0][1], q[1][0], q[1][1], q[2][0], q[2][1],
-                                       e[0][0], e[0][1], e[1][0], e[1][1], e[2][0], e[2][1]};
+    const float values[field_count] = {p[0].x,  p[0].y,  p[0].z,  n[0],    n[1],    n[2],
+                                       e1[i],   e1[j],   e2[i],   e2[j],   e[0][0], e[0][1],
+                                       e[1][0], e[1][1], e[2][0], e[2][1]};
     for (int f = 0; f < field_count; ++f) out[f] = values[f];
     return d;
   }
@@ -56,16 +57,16 @@ struct Halfspace {
     const auto& r = rd.ray;
     const F zero(0.f);
     const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F oa[3] = {r.o[0] - prim(ax), r.o[1] - prim(ay), r.o[2] - prim(az)};
+    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oa);
 
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, prim(k));
-
-    // project the hit point: only the two kept components are needed
+    // project the hit point, relative to A: only the two kept components are needed
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    const F pi = r.o[i] + t * r.d[i];
-    const F pj = r.o[j] + t * r.d[j];
+    const F pi = oa[i] + t * r.d[i];
+    const F pj = oa[j] + t * r.d[j];
 
-    // evaluate the edge functions
-    const F E0 = edge<Arch>(prim(e00), prim(e01), pi - prim(a0), pj - prim(a1));
+    // evaluate the edge functions (a = 0 relative to A)
+    const F E0 = edge<Arch>(prim(e00), prim(e01), pi, pj);
     const F E1 = edge<Arch>(prim(e10), prim(e11), pi - prim(b0), pj - prim(b1));
     const F E2 = edge<Arch>(prim(e20), prim(e21), pi - prim(c0), pj - prim(c1));
     const F sum = E0 + E1 + E2;

@@ -1,0 +1,181 @@
+// polyhit-bench: every test on hit-heavy, miss-heavy and mixed rays, against Embree on the
+// same scenes and rays, in the same run.
+//   tri/<test>/<isa>/<layout>/<workload>/<coherence>/K:<k>
+//   poly/<test>/<isa>/<workload>/n:<n>
+//   embree/<api>/<mode>/<workload>/<coherence>/K:<k>
+//   embree_poly/<api>/<mode>/<workload>/n:<n>   (fans)    embree_quad/...: 4-gons as quads
+//   occ/... and embree_occ/...: any hit
+// Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "embree/embree_scene.hpp"
+#include "polyhit/polyhit.hpp"
+#include "workloads.hpp"
+
+namespace polyhit::bench {
+namespace {
+
+constexpr int ks[] = {1, 4, 16, 64, 256};
+constexpr int ns[] = {3, 4, 8, 16, 64};
+constexpr Workload workloads[] = {Workload::hit_heavy, Workload::miss_heavy, Workload::mixed};
+constexpr Coherence coherences[] = {Coherence::coherent, Coherence::incoherent};
+
+// Scenes and rays are built once, outside the timed loops, and shared by every case.
+struct Data {
+  scenes::Mesh mesh;
+  scenes::RaySet rays;
+};
+const Data& data(bool polygons, int size, Workload w, Coherence c) {
+  static std::map<std::tuple<bool, int, Workload, Coherence>, std::unique_ptr<Data>> cache;
+  auto& slot = cache[{polygons, size, w, c}];
+  if (!slot) {
+    slot = std::make_unique<Data>();
+    slot->mesh = polygons ? polygon_scene(size) : triangle_scene(size);
+    slot->rays = rays(slot->mesh, w, c, 1000u * static_cast<std::uint64_t>(size) + int(w) * 10 + int(c));
+  }
+  return *slot;
+}
+
+struct Hits {
+  std::vector<float> t, u, v;
+  std::vector<std::uint32_t> prim;
+  std::vector<std::uint8_t> any;
+  Hits() : t(batch), u(batch), v(batch), prim(batch), any(batch) {}
+  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), nullptr, batch}; }
+  double hit_rate() const {
+    std::size_t n = 0;
+    for (auto p : prim) n += p != no_hit;
+    return double(n) / batch;
+  }
+  double any_rate() const {
+    std::size_t n = 0;
+    for (auto a : any) n += a;
+    return double(n) / batch;
+  }
+};
+
+void counters(benchmark::State& s, std::size_t prims, double hit_rate, double bytes) {
+  const double rays = double(s.iterations()) * batch;
+  s.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+  s.counters["tests_per_s"] = benchmark::Counter(rays * double(prims), benchmark::Counter::kIsRate);
+  s.counters["hit_rate"] = hit_rate;
+  s.counters["bytes_per_prim"] = bytes;
+}
+
+template <class Soup, class Test>
+void run_polyhit(benchmark::State& s, const Soup& soup, const scenes::RaySet& r, Options<Test> o, bool any,
+                 double bytes) {
+  Hits h;
+  soup.prepare(o.test);
+  if (any) occluded(soup, r.view(), h.any, o);
+  else intersect(soup, r.view(), h.view(), o);  // warm up: the lazy precompute and the SoA copy
+  for (auto _ : s) {
+    if (any) occluded(soup, r.view(), h.any, o);
+    else intersect(soup, r.view(), h.view(), o);
+    benchmark::DoNotOptimize(h.t.data());
+    benchmark::ClobberMemory();
+  }
+  counters(s, soup.size(), any ? h.any_rate() : h.hit_rate(), bytes);
+}
+
+void run_embree(benchmark::State& s, const embree::Scene& scene, const scenes::RaySet& r, std::size_t prims,
+                embree::Api api, bool any) {
+  Hits h;
+  for (auto _ : s) {
+    if (any) scene.occluded(r.view(), h.any, api);
+    else scene.intersect(r.view(), h.view(), api);
+    benchmark::DoNotOptimize(h.t.data());
+    benchmark::ClobberMemory();
+  }
+  counters(s, prims, any ? h.any_rate() : h.hit_rate(), 0);
+}
+
+std::string isa_name(Isa isa) { return std::string(to_string(isa)); }
+
+void register_all() {
+  const auto isas = supported_isas();
+  const embree::Mode modes[] = {embree::Mode::normal, embree::Mode::robust};
+  // triangles
+  for (int k : ks)
+    for (Workload w : workloads)
+      for (Coherence c : coherences) {
+        const std::string tail = std::string(to_string(w)) + "/" + to_string(c) + "/K:" + std::to_string(k);
+        for (bool any : {false, true}) {
+          for (TriangleTest t : all_triangle_tests)
+            for (Isa isa : isas)
+              for (Layout layout : {Layout::ray_packets, Layout::primitive_lanes}) {
+                const std::string name = std::string(any ? "occ/" : "tri/") + std::string(to_string(t)) + "/" +
+                                         isa_name(isa) + "/" + (layout == Layout::ray_packets ? "packets" : "lanes") +
+                                         "/" + tail;
+                auto* b = benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+                  static std::map<int, std::unique_ptr<TriangleSoup>> soups;
+                  auto& soup = soups[k];
+                  const Data& d = data(false, k, w, c);
+                  if (!soup) soup = std::make_unique<TriangleSoup>(d.mesh.positions, d.mesh.indices);
+                  TriangleOptions o;
+                  o.test = t, o.isa = isa, o.layout = layout;
+                  run_polyhit(s, *soup, d.rays, o, any, double(bytes_per_primitive(t)));
+                });
+                // the headline cases also on two threads, to show scaling
+                if (!any && k == 16 && c == Coherence::coherent && isa == isas.back() && layout == Layout::ray_packets)
+                  b->ThreadRange(1, 2);
+              }
+          for (embree::Api api : any ? std::vector<embree::Api>{embree::Api::one, embree::Api::sixteen}
+                                     : std::vector<embree::Api>{embree::Api::one, embree::Api::sixteen, embree::Api::stream})
+            for (embree::Mode mode : modes) {
+              const std::string name = std::string(any ? "embree_occ/" : "embree/") + embree::to_string(api) + "/" +
+                                       embree::to_string(mode) + "/" + tail;
+              benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+                const Data& d = data(false, k, w, c);
+                const embree::Scene scene(d.mesh, embree::Shape::triangles, mode);
+                run_embree(s, scene, d.rays, d.mesh.faces(), api, any);
+              });
+            }
+        }
+      }
+  // polygons: 16 n-gons
+  for (int n : ns)
+    for (Workload w : workloads) {
+      const std::string tail = std::string(to_string(w)) + "/n:" + std::to_string(n);
+      for (PolygonTest t : all_polygon_tests)
+        for (Isa isa : isas)
+          benchmark::RegisterBenchmark(("poly/" + std::string(to_string(t)) + "/" + isa_name(isa) + "/" + tail).c_str(),
+                                       [=](benchmark::State& s) {
+                                         const Data& d = data(true, n, w, Coherence::incoherent);
+                                         const PolygonSoup soup(d.mesh.positions, d.mesh.offsets, d.mesh.indices);
+                                         PolygonOptions o;
+                                         o.test = t, o.isa = isa, o.layout = Layout::ray_packets;
+                                         run_polyhit(s, soup, d.rays, o, false, double(bytes_per_primitive(soup, t)));
+                                       });
+      for (embree::Api api : {embree::Api::one, embree::Api::sixteen, embree::Api::stream})
+        for (embree::Mode mode : modes)
+          for (bool quads : {false, true}) {
+            if (quads && n != 4) continue;
+            const std::string name = std::string(quads ? "embree_quad/" : "embree_poly/") + embree::to_string(api) + "/" +
+                                     embree::to_string(mode) + "/" + tail;
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+              const Data& d = data(true, n, w, Coherence::incoherent);
+              const embree::Scene scene(d.mesh, quads ? embree::Shape::quads : embree::Shape::polygons, mode);
+              run_embree(s, scene, d.rays, d.mesh.faces(), api, false);
+            });
+          }
+    }
+}
+
+}  // namespace
+}  // namespace polyhit::bench
+
+int main(int argc, char** argv) {
+  polyhit::embree::init_device();
+  polyhit::bench::register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("polyhit_best_isa", std::string(polyhit::to_string(polyhit::best_isa())));
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

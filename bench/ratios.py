@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Ratios against Embree from one polyhit-bench JSON run (Google Benchmark's format).
+
+Prints, per triangle test, its best (ISA, layout) against Embree's fastest API in
+default mode on the same scene and rays, at K = 1, 16, 256, for hit-heavy and
+miss-heavy rays; the K at which Embree's BVH overtakes brute force; and the targets
+of the benchmark issue. With --markdown, prints the tables as Markdown.
+"""
+import json
+import sys
+from collections import defaultdict
+
+
+def load(path):
+    with open(path) as f:
+        data = json.load(f)
+    rows = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate":
+            continue
+        rows[b["name"]] = b
+    return data.get("context", {}), rows
+
+
+def rate(rows, name, counter="rays_per_s"):
+    b = rows.get(name)
+    return b[counter] if b and counter in b else None
+
+
+def parse(name):
+    parts = name.split("/")
+    if parts[-1].startswith("threads:"):
+        parts = parts[:-1] + [parts[-1]]
+    return parts
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    markdown = "--markdown" in sys.argv
+    ctx, rows = load(args[0] if args else "build/bench.json")
+    # best polyhit and best embree per (test, workload, coherence, K), by rays/s
+    best = defaultdict(lambda: (0.0, ""))
+    embree = defaultdict(lambda: (0.0, ""))
+    for name, b in rows.items():
+        p = name.split("/")
+        if p[-1].startswith("threads:") and p[-1] != "threads:1":
+            continue
+        if p[-1].startswith("threads:"):
+            p = p[:-1]
+        r = b.get("rays_per_s")
+        if r is None:
+            continue
+        if p[0] == "tri":
+            test, isa, layout, wl, coh, k = p[1:7]
+            key = (test, wl, coh, k)
+            if r > best[key][0]:
+                best[key] = (r, f"{isa}/{layout}")
+        elif p[0] == "embree" and p[2] == "default":
+            api, _, wl, coh, k = p[1:6]
+            key = (wl, coh, k)
+            if r > embree[key][0]:
+                embree[key] = (r, api)
+    tests = sorted({k[0] for k in best})
+    print(f"# polyhit vs Embree (default mode, fastest API), rays/s ratios; {ctx.get('date', '')}, "
+          f"{ctx.get('num_cpus', '?')} x {ctx.get('mhz_per_cpu', '?')} MHz, best ISA {ctx.get('polyhit_best_isa', '?')}")
+    for coh in ("coherent", "incoherent"):
+        header = ["test"] + [f"{wl} K={k}" for wl in ("hit-heavy", "miss-heavy") for k in ("1", "16", "256")]
+        lines = []
+        for t in tests:
+            cells = [t]
+            for wl in ("hit-heavy", "miss-heavy"):
+                for k in ("1", "16", "256"):
+                    ours, how = best[(t, wl, coh, f"K:{k}")]
+                    theirs, api = embree[(wl, coh, f"K:{k}")]
+                    cells.append(f"{ours / theirs:.2f}x" if theirs else "-")
+            lines.append(cells)
+        print(f"\n## {coh} rays")
+        if markdown:
+            print("| " + " | ".join(header) + " |")
+            print("|" + " --- |" * len(header))
+            for c in lines:
+                print("| " + " | ".join(c) + " |")
+        else:
+            print("  ".join(f"{h:>18}" for h in header))
+            for c in lines:
+                print("  ".join(f"{x:>18}" for x in c))
+    # crossover: the smallest K where Embree's fastest API beats every polyhit test
+    print("\n## where Embree's BVH overtakes brute force (coherent rays)")
+    for wl in ("hit-heavy", "miss-heavy"):
+        cross = None
+        for k in ("1", "4", "16", "64", "256"):
+            ours = max(best[(t, wl, "coherent", f"K:{k}")][0] for t in tests)
+            theirs = embree[(wl, "coherent", f"K:{k}")][0]
+            if theirs > ours:
+                cross = k
+                break
+        print(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
+
+
+if __name__ == "__main__":
+    main()

@@ -137,73 +137,176 @@ struct Best {
 
 // ---- layout (a): W rays in the lanes, each primitive broadcast in turn ----
 
+// One packet against every primitive: closest hit (the Best per lane) or any hit.
+template <class Method, bool Cull, bool AnyHit, class Arch>
+Best<Arch> trace_packet(const Prepared& P, const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid,
+                        int key, typename lanes<Arch>::M& any) {
+  using M = typename lanes<Arch>::M;
+  using I = typename lanes<Arch>::I;
+  const auto rd = Method::prepare(lanes_in, key);
+  Best<Arch> best;
+  if constexpr (AnyHit) {
+    M todo = valid;
+    for (std::size_t p = 0; p < P.prims && simd::any(todo); ++p) {
+      const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
+                                     P.slot_floats, P.count[p]};
+      simd::Candidate<Arch> c;
+      todo = todo & !Method::template test<Cull, Arch>(todo, rd, prim, P.key[p], c);
+    }
+    any = valid & !todo;
+  } else {
+    for (std::size_t p = 0; p < P.prims; ++p) {
+      const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
+                                     P.slot_floats, P.count[p]};
+      simd::Candidate<Arch> c;
+      const M hit = Method::template test<Cull, Arch>(valid, rd, prim, P.key[p], c);
+      // perform closest test: strict, so the lowest index wins a tie
+      const M closer = hit & (c.t < best.t);
+      best.t = simd::select(closer, c.t, best.t);
+      best.U = simd::select(closer, c.U, best.U);
+      best.V = simd::select(closer, c.V, best.V);
+      best.den = simd::select(closer, c.den, best.den);
+      best.prim = simd::select_int(closer, I(static_cast<std::int32_t>(p)), best.prim);
+      if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
+    }
+    // finalize: one division per ray for u and v (0/1 on a miss)
+    best.U = best.U / best.den;
+    best.V = best.V / best.den;
+  }
+  return best;
+}
+
+// Lane j's results, written to ray i: prim -1 is no_hit, and a miss already holds
+// t = inf, u = v = 0 (the initial Best).
+template <class Method, bool AnyHit, class Arch>
+void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any, const std::uint32_t* idx,
+             std::size_t n) {
+  constexpr std::size_t W = lanes<Arch>::width;
+  if constexpr (AnyHit) {
+    bool hit[W];
+    simd::store_mask_lanes<Arch>(hit, any);
+    for (std::size_t j = 0; j < n; ++j) job.occluded[idx[j]] = hit[j] ? 1 : 0;
+  } else {
+    alignas(64) float t[W], u[W], v[W];
+    alignas(64) std::int32_t prim[W], fan[W];
+    simd::store_lanes<Arch>(t, best.t);
+    simd::store_lanes<Arch>(u, best.U);
+    simd::store_lanes<Arch>(v, best.V);
+    simd::store_int_lanes<Arch>(prim, best.prim);
+    simd::store_int_lanes<Arch>(fan, best.fan);
+    const HitView& h = job.hits;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t i = idx[j];
+      if (h.t) h.t[i] = t[j];
+      if (h.u) h.u[i] = u[j];
+      if (h.v) h.v[i] = v[j];
+      if (h.prim) h.prim[i] = static_cast<std::uint32_t>(prim[j]);
+      if (h.fan) h.fan[i] = Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u;
+    }
+  }
+}
+
+// The validity of ray_is_valid, lane by lane, and the clamped tnear and tfar.
+template <class Arch>
+typename lanes<Arch>::M valid_lanes(simd::RayLanes<Arch>& r) {
+  using F = typename lanes<Arch>::F;
+  const F big(simd::max_float), zero(0.f);
+  auto ok = (simd::abs(r.o[0]) <= big) & (simd::abs(r.o[1]) <= big) & (simd::abs(r.o[2]) <= big) &
+            (simd::abs(r.d[0]) <= big) & (simd::abs(r.d[1]) <= big) & (simd::abs(r.d[2]) <= big) &
+            ((r.d[0] != zero) | (r.d[1] != zero) | (r.d[2] != zero)) & (r.tnear <= r.tfar);
+  r.tnear = simd::select(r.tnear < F(-simd::max_float), F(-simd::max_float), r.tnear);
+  r.tfar = simd::select(r.tfar > big, big, r.tfar);
+  return ok;
+}
+
+// The packet's bucket (simd::ray_axis_key) when every valid lane has the same one, else -1.
+template <class Arch>
+int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M valid) {
+  using F = typename lanes<Arch>::F;
+  const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]), zero(0.f);
+  // the same first-of-ties rule as ray_axis_key
+  const auto x = (ax > ay) & (ax > az);
+  const auto y = !(ax > ay) & (ay > az);
+  const auto z = !x & !y;
+  for (int k = 0; k < 3; ++k) {
+    const auto on = k == 0 ? x : (k == 1 ? y : z);
+    if (!simd::all(on | !valid)) continue;
+    const auto neg = r.d[k] < zero;
+    if (simd::all(neg | !valid)) return 2 * k + 1;
+    if (simd::none(neg & valid)) return 2 * k;
+    return -1;
+  }
+  return -1;
+}
+
 template <class Method, bool Cull, bool AnyHit, class Arch>
 void run_ray_packets(const Job& job) {
   using L = lanes<Arch>;
   using M = typename L::M;
-  using I = typename L::I;
   constexpr std::size_t W = L::width;
   const Prepared& P = *job.prims;
-  const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) job.occluded[i] = 0;
-    else write_miss(job.hits, i);
-  };
-  for_each_packet<Method, W>(job.rays, on_invalid, [&](const std::uint32_t* idx, std::size_t n, int key) {
-    RayPacket<Arch> packet;
-    packet.gather(job.rays, idx, n);
-    const M valid = simd::load_mask_lanes<Arch>(packet.valid);
-    const auto rd = Method::prepare(packet.lanes_(), key);
-
-    if constexpr (AnyHit) {
-      M todo = valid;
-      for (std::size_t p = 0; p < P.prims && simd::any(todo); ++p) {
-        const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
-                                       P.slot_floats, P.count[p]};
-        simd::Candidate<Arch> c;
-        todo = todo & !Method::template test<Cull, Arch>(todo, rd, prim, P.key[p], c);
-      }
-      bool hit[W];
-      simd::store_mask_lanes<Arch>(hit, valid & !todo);
-      for (std::size_t j = 0; j < n; ++j) job.occluded[idx[j]] = hit[j] ? 1 : 0;
+  const RayView& r = job.rays;
+  std::uint32_t idx[W];
+  // The fast path: W consecutive rays straight from the caller's arrays (a tail is
+  // copied out first, so nothing past the end is read). A test that buckets rays by axis
+  // takes it only when the packet's valid rays share one bucket; other packets go through
+  // the bucketing path below, ray by ray.
+  for (std::size_t base = 0; base < r.count; base += W) {
+    const std::size_t n = r.count - base < W ? r.count - base : W;
+    for (std::size_t j = 0; j < W; ++j) idx[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
+    simd::RayLanes<Arch> lanes_in;
+    M valid;
+    if (n == W) {
+      const float* src[8] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z, r.tnear, r.tfar};
+      for (int a = 0; a < 3; ++a)
+        lanes_in.o[a] = simd::load_unaligned_lanes<Arch>(src[a] + base),
+        lanes_in.d[a] = simd::load_unaligned_lanes<Arch>(src[3 + a] + base);
+      lanes_in.tnear = simd::load_unaligned_lanes<Arch>(src[6] + base);
+      lanes_in.tfar = simd::load_unaligned_lanes<Arch>(src[7] + base);
+      valid = valid_lanes<Arch>(lanes_in);
     } else {
-      Best<Arch> best;
-      for (std::size_t p = 0; p < P.prims; ++p) {
-        const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
-                                       P.slot_floats, P.count[p]};
-        simd::Candidate<Arch> c;
-        const M hit = Method::template test<Cull, Arch>(valid, rd, prim, P.key[p], c);
-        // perform closest test: strict, so the lowest index wins a tie
-        const M closer = hit & (c.t < best.t);
-        best.t = simd::select(closer, c.t, best.t);
-        best.U = simd::select(closer, c.U, best.U);
-        best.V = simd::select(closer, c.V, best.V);
-        best.den = simd::select(closer, c.den, best.den);
-        best.prim = simd::select_int(closer, I(static_cast<std::int32_t>(p)), best.prim);
-        if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
-      }
-      // finalize: one division per ray for u and v
-      alignas(64) float t[W], u[W], v[W];
-      alignas(64) std::int32_t prim[W], fan[W];
-      simd::store_lanes<Arch>(t, best.t);
-      simd::store_lanes<Arch>(u, best.U / best.den);
-      simd::store_lanes<Arch>(v, best.V / best.den);
-      simd::store_int_lanes<Arch>(prim, best.prim);
-      simd::store_int_lanes<Arch>(fan, best.fan);
+      RayPacket<Arch> packet;
+      packet.gather(r, idx, n);
+      lanes_in = packet.lanes_();
+      valid = simd::load_mask_lanes<Arch>(packet.valid) & valid_lanes<Arch>(lanes_in);
+    }
+    int key = 0;
+    if constexpr (Method::buckets_rays_by_axis) key = uniform_axis_key<Arch>(lanes_in, valid);
+    if (key >= 0) {
+      M any;
+      const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, lanes_in, valid, key, any);
       const HitView& h = job.hits;
-      for (std::size_t j = 0; j < n; ++j) {
-        const std::size_t i = idx[j];
-        if (prim[j] < 0) {
-          write_miss(h, i);
+      if constexpr (!AnyHit) {
+        if (n == W && h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan)) {
+          simd::store_unaligned_lanes<Arch>(h.t + base, best.t);
+          simd::store_unaligned_lanes<Arch>(h.u + base, best.U);
+          simd::store_unaligned_lanes<Arch>(h.v + base, best.V);
+          simd::store_unaligned_int_lanes<Arch>(h.prim + base, best.prim);
+          if (h.fan) simd::store_unaligned_int_lanes<Arch>(h.fan + base, best.fan);
           continue;
         }
-        if (h.t) h.t[i] = t[j];
-        if (h.u) h.u[i] = u[j];
-        if (h.v) h.v[i] = v[j];
-        if (h.prim) h.prim[i] = static_cast<std::uint32_t>(prim[j]);
-        if (h.fan) h.fan[i] = Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u;
       }
+      scatter<Method, AnyHit, Arch>(job, best, any, idx, n);
+      continue;
     }
-  });
+    // mixed buckets: regroup these rays by bucket
+    const RayView part{r.org_x + base, r.org_y + base, r.org_z + base, r.dir_x + base, r.dir_y + base, r.dir_z + base,
+                       r.tnear + base, r.tfar + base, n};
+    const auto on_invalid = [&](std::size_t i) {
+      if constexpr (AnyHit) job.occluded[base + i] = 0;
+      else write_miss(job.hits, base + i);
+    };
+    for_each_packet<Method, W>(part, on_invalid, [&](const std::uint32_t* local, std::size_t m, int k) {
+      std::uint32_t global[W];
+      for (std::size_t j = 0; j < m; ++j) global[j] = static_cast<std::uint32_t>(base + local[j]);
+      RayPacket<Arch> bucket;
+      bucket.gather(r, global, m);
+      M any;
+      const Best<Arch> best =
+          trace_packet<Method, Cull, AnyHit, Arch>(P, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
+      scatter<Method, AnyHit, Arch>(job, best, any, global, m);
+    });
+  }
 }
 
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----

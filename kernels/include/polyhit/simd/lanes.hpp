@@ -121,6 +121,23 @@ inline void store_int_lanes(std::int32_t* p, typename lanes<Arch>::I x) {
   if constexpr (std::is_same_v<Arch, scalar_arch>) *p = x;
   else x.store_aligned(p);
 }
+// Unaligned, for the caller's arrays.
+template <class Arch>
+inline typename lanes<Arch>::F load_unaligned_lanes(const float* p) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) return *p;
+  else return xsimd::batch<float, Arch>::load_unaligned(p);
+}
+template <class Arch>
+inline void store_unaligned_lanes(float* p, typename lanes<Arch>::F x) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) *p = x;
+  else x.store_unaligned(p);
+}
+template <class Arch>
+inline void store_unaligned_int_lanes(std::uint32_t* p, typename lanes<Arch>::I x) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) *p = static_cast<std::uint32_t>(x);
+  else x.store_unaligned(reinterpret_cast<std::int32_t*>(p));
+}
+
 template <class Arch>
 inline typename lanes<Arch>::M load_mask_lanes(const bool* p) {
   if constexpr (std::is_same_v<Arch, scalar_arch>) return *p;

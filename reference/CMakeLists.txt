@@ -20,7 +20,7 @@ target_link_libraries(polyhit_exact PUBLIC polyhit::kernels PRIVATE CGAL::CGAL)
 
 add_library(polyhit_fuzz STATIC fuzz/workloads.cpp fuzz/fuzz.cpp fuzz/replay.cpp)
 target_include_directories(polyhit_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polyhit_fuzz PUBLIC polyhit_embree polyhit_exact PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(polyhit_fuzz PUBLIC polyhit_embree polyhit_exact polyhit_io PRIVATE nlohmann_json::nlohmann_json
                       $<BUILD_INTERFACE:xsimd> Threads::Threads)
 
 add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp cli/fuzz.cpp)

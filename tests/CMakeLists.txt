@@ -120,3 +120,17 @@ if(POLYHIT_LIBFUZZER)
   target_link_libraries(polyhit_libfuzzer PRIVATE polyhit_io)
   target_link_options(polyhit_libfuzzer PRIVATE -fsanitize=fuzzer)
 endif()
+
+# The same binaries with the ISA forced through the environment.
+foreach(isa sse4_2 avx2)
+  foreach(t triangle_cases_test polygon_cases_test agreement_test)
+    add_test(NAME ${t}_POLYHIT_ISA_${isa} COMMAND ${t})
+    set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}")
+  endforeach()
+endforeach()
+add_test(NAME info_shows_POLYHIT_ISA COMMAND polyhit info)
+set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=sse4_2"
+                     PASS_REGULAR_EXPRESSION "best: sse4_2 \\(POLYHIT_ISA=sse4_2\\)")
+add_test(NAME fuzz_obj_scene
+         COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/cli/scene.obj --rays 3000 --isa best
+                 --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_obj.repro)

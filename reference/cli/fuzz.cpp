@@ -21,6 +21,7 @@ void add_fuzz(CLI::App& app) {
   cmd->add_option("--embree-api", a->embree_api, "1, 4, 8, 16 or 1M")->check(CLI::IsMember({"1", "4", "8", "16", "1M"}));
   cmd->add_option("--embree-mode", a->embree_mode, "default or robust")->check(CLI::IsMember({"default", "robust"}));
   cmd->add_option("--embree-isa", a->embree_isa, "Force Embree's ISA (sse2, sse4.2, avx, avx2, avx512)");
+  cmd->add_option("--scene", a->scene, "An OBJ scene for the soup workloads, instead of the generated ones");
   cmd->add_option("--json", a->json, "Write the table as JSON");
   cmd->add_option("--repro", a->repro, "Where to write a reproducer for every ray polyhit gets wrong");
   cmd->add_option("--replay", a->replay, "Rerun the reproducers in FILE and print the diagnosis");

@@ -17,6 +17,7 @@
 #include "embree/embree_scene.hpp"
 #include "exact/oracle.hpp"
 #include "polyhit/polyhit.hpp"
+#include "io/obj.hpp"
 #include "workloads.hpp"
 
 namespace polyhit::fuzz {
@@ -352,11 +353,21 @@ int run(const Args& a) {
   Repro repro;
   if (!a.repro.empty()) repro.out.open(a.repro);
 
+  std::optional<scenes::Mesh> scene;
+  if (!a.scene.empty()) {
+    const io::Obj obj = io::read_obj(a.scene);
+    scene.emplace();
+    scene->positions = obj.positions;
+    scene->indices = obj.indices;
+    scene->offsets = obj.offsets;
+    if (!polygons && !obj.all_triangles())
+      throw Error(a.scene + ": --prims triangles needs every face to be a triangle (use --prims polygons)");
+  }
   std::vector<Row> rows;
   Progress progress(a.rays * workloads.size());
   std::size_t done = 0;
   for (const std::string& wl : workloads) {
-    const std::vector<Case> cases = make_workload(kind, wl, a.rays, a.seed);
+    const std::vector<Case> cases = make_workload(kind, wl, a.rays, a.seed, scene ? &*scene : nullptr);
     std::map<std::pair<std::string, Isa>, Row> table;
     for (const Case& c : cases) {
       const RayView rays = c.rays.view();

@@ -18,6 +18,7 @@ struct Args {
   std::string embree_api = "16";    // 1 | 4 | 8 | 16 | 1M
   std::string embree_mode = "default";
   std::string embree_isa;           // forces Embree's ISA when set
+  std::string scene;                // an OBJ file to use instead of the generated soups
   std::string json;
   std::string repro = "fuzz-repro.txt";
   std::string replay;

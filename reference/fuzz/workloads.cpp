@@ -103,9 +103,22 @@ const std::vector<std::string>& workload_names(Prims prims) {
   return prims == Prims::triangles ? tri : poly;
 }
 
-std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_t n, std::uint64_t seed) {
+std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_t n, std::uint64_t seed,
+                                const scenes::Mesh* scene) {
   Rng rng(seed * 1000003u + std::hash<std::string>{}(name));
   std::vector<Case> out;
+  if (scene && (name == "uniform" || name == "hit-heavy" || name == "miss-heavy" || name == "edge" ||
+                name == "vertex" || name == "invalid")) {
+    Case c{name, *scene};
+    if (name == "uniform") c.rays = scenes::random_rays(c.mesh, n, rng);
+    else if (name == "hit-heavy") c.rays = scenes::rays_at(scenes::interior_points(c.mesh, n, rng), rng, 3.f);
+    else if (name == "miss-heavy") c.rays = mostly_misses(c.mesh, n, 2, rng);
+    else if (name == "edge") c.rays = scenes::rays_at(scenes::edge_points(c.mesh, n, rng), rng, 3.f);
+    else if (name == "vertex") c.rays = scenes::rays_at(scenes::vertex_points(c.mesh, n, rng), rng, 3.f);
+    else c.rays = scenes::invalid_rays(n, rng);
+    out.push_back(std::move(c));
+    return out;
+  }
   if (name == "uniform") {
     Case c{name, soup(prims, rng)};
     c.rays = scenes::random_rays(c.mesh, n, rng);

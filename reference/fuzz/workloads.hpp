@@ -23,6 +23,9 @@ struct Case {
 // uniform, hit-heavy, miss-heavy, edge, vertex, grazing, far, degenerate, invalid; and
 // for polygons also concave and self-intersecting.
 const std::vector<std::string>& workload_names(Prims prims);
-std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_t rays, std::uint64_t seed);
+// With a `scene`, the workloads that aim at a soup (uniform, hit-heavy, miss-heavy,
+// edge, vertex, invalid) use it instead; the others keep their own surfaces.
+std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_t rays, std::uint64_t seed,
+                                const scenes::Mesh* scene = nullptr);
 
 }  // namespace polyhit::fuzz

@@ -226,8 +226,8 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
   const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]), zero(0.f);
   // the same first-of-ties rule as ray_axis_key
   const auto x = (ax > ay) & (ax > az);
-  const auto y = !(ax > ay) & (ay > az);
-  const auto z = !x & !y;
+  const auto y = (!(ax > ay)) & (ay > az);
+  const auto z = (!x) & (!y);
   for (int k = 0; k < 3; ++k) {
     const auto on = k == 0 ? x : (k == 1 ? y : z);
     if (!simd::all(on | !valid)) continue;

@@ -9,11 +9,12 @@
 #pragma once
 
 #include "polyhit/polygon/geometry.hpp"
-#include "polyhit/simd/plane.hpp"
+#include "polyhit/simd/plain_ray.hpp"
+#include "polyhit/polygon/plane_step.hpp"
 
 namespace polyhit::polygon {
 
-struct Crossing {
+struct Crossing : simd::PlainRay {
   enum Head { nx, ny, nz, cx, cy, cz, head_count };
   enum Slot { lo_x, lo_y, hi_y, ex, ey, slot_count };  // edge i, from vertex i to i+1, relative to c
   static constexpr bool buckets_rays_by_axis = false;
@@ -35,12 +36,6 @@ struct Crossing {
     return g.axis;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
@@ -48,13 +43,9 @@ struct Crossing {
     using F = typename simd::lanes<Arch>::F;
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
-    hit.t = t;
-    hit.U = hit.V = F(0.f);
-    hit.den = F(1.f);
-    if (simd::none(valid)) return valid;
+    F n[3], oc[3];
+    if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
+    const F t = hit.t;
 
     // project the hit point, relative to c
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;

@@ -7,12 +7,13 @@
 #pragma once
 
 #include "polyhit/polygon/geometry.hpp"
-#include "polyhit/simd/plane.hpp"
+#include "polyhit/simd/plain_ray.hpp"
+#include "polyhit/polygon/plane_step.hpp"
 #include "polyhit/simd/triple.hpp"
 
 namespace polyhit::polygon {
 
-struct FanBarycentric {
+struct FanBarycentric : simd::PlainRay {
   enum Head { nx, ny, nz, cx, cy, cz, head_count };
   // vertex i - c, and 1 / D(V_0 V_i V_{i+1}) for the fan triangle i-1 (0 where degenerate)
   enum Slot { vx, vy, vz, inv_area, slot_count };
@@ -38,12 +39,6 @@ struct FanBarycentric {
     return 0;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
@@ -53,14 +48,9 @@ struct FanBarycentric {
     using I = typename simd::lanes<Arch>::I;
     const auto& r = rd.ray;
     const F zero(0.f);
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
-    hit.t = t;
-    hit.U = hit.V = zero;
-    hit.den = F(1.f);
-    hit.fan = I(0);
-    if (simd::none(valid)) return valid;
+    F n[3], oc[3];
+    if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
+    const F t = hit.t;
 
     const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
     const F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};

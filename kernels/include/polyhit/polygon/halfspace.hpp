@@ -11,11 +11,12 @@
 #pragma once
 
 #include "polyhit/polygon/geometry.hpp"
-#include "polyhit/simd/plane.hpp"
+#include "polyhit/simd/plain_ray.hpp"
+#include "polyhit/polygon/plane_step.hpp"
 
 namespace polyhit::polygon {
 
-struct Halfspace {
+struct Halfspace : simd::PlainRay {
   enum Head { nx, ny, nz, cx, cy, cz, v0x, v0y, head_count };  // v0: vertex 0 - c, projected
   // vertex i, edge i (V_{i+1} - V_i) and diagonal i (V_i - V_0); edges and diagonals
   // are negated for clockwise polygons (exact), so that inside is E >= 0 either way
@@ -43,12 +44,6 @@ struct Halfspace {
     return g.axis;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
@@ -58,14 +53,9 @@ struct Halfspace {
     using I = typename simd::lanes<Arch>::I;
     const auto& r = rd.ray;
     const F zero(0.f);
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
-    hit.t = t;
-    hit.U = hit.V = zero;
-    hit.den = F(1.f);
-    hit.fan = I(0);
-    if (simd::none(valid)) return valid;
+    F n[3], oc[3];
+    if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
+    const F t = hit.t;
 
     // project the hit point, relative to c
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;

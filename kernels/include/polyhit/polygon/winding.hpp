@@ -16,7 +16,7 @@
 
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/exact_edge.hpp"
-#include "polyhit/simd/plane.hpp"
+#include "polyhit/polygon/plane_step.hpp"
 #include "polyhit/triangle/watertight.hpp"
 
 namespace polyhit::polygon {
@@ -52,13 +52,8 @@ struct Winding {
     using F = typename simd::lanes<Arch>::F;
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
-    hit.t = t;
-    hit.U = hit.V = F(0.f);
-    hit.den = F(1.f);
-    if (simd::none(valid)) return valid;
+    F n[3], oc[3];
+    if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
 
     const F zero(0.f), one(1.f);
     F x1, y1;

@@ -6,12 +6,13 @@
 #pragma once
 
 #include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/simd/atan2.hpp"
-#include "polyhit/simd/plane.hpp"
+#include "polyhit/polygon/plane_step.hpp"
 
 namespace polyhit::polygon {
 
-struct WindingAngle {
+struct WindingAngle : simd::PlainRay {
   enum Head { nx, ny, nz, cx, cy, cz, nlen, head_count };
   enum Slot { vx, vy, vz, slot_count };  // vertex i - c; slot n repeats vertex 0
   static constexpr bool buckets_rays_by_axis = false;
@@ -29,25 +30,15 @@ struct WindingAngle {
     return 0;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
                                              const Fetch& prim, int, simd::Candidate<Arch>& hit) {
     using F = typename simd::lanes<Arch>::F;
     const auto& r = rd.ray;
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oc[3] = {r.o[0] - prim(cx), r.o[1] - prim(cy), r.o[2] - prim(cz)};
-    const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
-    hit.t = t;
-    hit.U = hit.V = F(0.f);
-    hit.den = F(1.f);
-    if (simd::none(valid)) return valid;
+    F n[3], oc[3];
+    if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
+    const F t = hit.t;
 
     const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
     const F len = prim(nlen);

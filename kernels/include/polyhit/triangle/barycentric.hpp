@@ -11,13 +11,14 @@
 #include <array>
 
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/simd/plane.hpp"
 #include "polyhit/simd/triple.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
 
-struct Barycentric {
+struct Barycentric : simd::PlainRay {
   // Stored per triangle: A, B - A, C - A, n = (B-A) x (C-A), and 1/(n.n).
   enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, nx, ny, nz, inv_nn, field_count };
   static constexpr bool buckets_rays_by_axis = false;
@@ -35,12 +36,6 @@ struct Barycentric {
     return 0;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,

@@ -9,12 +9,13 @@
 #include <array>
 
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/simd/plane.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
 
-struct Halfspace {
+struct Halfspace : simd::PlainRay {
   // Stored per triangle: A and n (the plane), the projected b - a and c - a, and the
   // edges e0 = b-a, e1 = c-b, e2 = a-c (negated when the projection is clockwise).
   // The dropped axis is the primitive's key, uniform in every packet and SoA block.
@@ -43,12 +44,6 @@ struct Halfspace {
     return d;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,

@@ -12,11 +12,12 @@
 #include <array>
 
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
 
-struct MollerTrumbore {
+struct MollerTrumbore : simd::PlainRay {
   // Stored per triangle: v0, E1, E2, G.
   enum Field { v0x, v0y, v0z, e1x, e1y, e1z, e2x, e2y, e2z, gx, gy, gz, field_count };
   static constexpr bool buckets_rays_by_axis = false;
@@ -33,12 +34,6 @@ struct MollerTrumbore {
     return 0;
   }
 
-  template <class Arch>
-  struct RayData {
-    simd::RayLanes<Arch> ray;
-  };
-  template <class Arch>
-  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) { return {ray}; }
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,

@@ -102,16 +102,19 @@ struct RayPacket {
   }
 };
 
-// Walks the rays in packets of W valid rays. Invalid rays go to on_invalid(i). A test
-// that buckets rays by axis gets packets of one bucket, with the bucket as `key`.
+// Walks the rays idx[0..count) in packets of W valid rays. Invalid rays go to
+// on_invalid(i). A test that buckets rays by axis gets packets of one bucket, with the
+// bucket as `key`. `idx` may be null for the rays 0..count.
 template <class Method, std::size_t W, class OnInvalid, class OnPacket>
-void for_each_packet(const RayView& r, OnInvalid&& on_invalid, OnPacket&& on_packet) {
+void for_each_packet(const RayView& r, const std::uint32_t* idx, std::size_t count, OnInvalid&& on_invalid,
+                     OnPacket&& on_packet) {
   constexpr std::size_t chunk = 256, buckets = Method::buckets_rays_by_axis ? 6 : 1;
   std::uint32_t index[buckets][chunk];
-  for (std::size_t begin = 0; begin < r.count; begin += chunk) {
-    const std::size_t end = r.count < begin + chunk ? r.count : begin + chunk;
+  for (std::size_t begin = 0; begin < count; begin += chunk) {
+    const std::size_t end = count < begin + chunk ? count : begin + chunk;
     std::size_t fill[buckets] = {};
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = idx ? idx[k] : k;
       if (!ray_is_valid(r, i)) {
         on_invalid(i);
         continue;
@@ -247,10 +250,29 @@ void run_ray_packets(const Job& job) {
   const Prepared& P = *job.prims;
   const RayView& r = job.rays;
   std::uint32_t idx[W];
+  // Rays of packets whose valid lanes span several buckets wait here, 256 at a time, and
+  // then go through the bucketing path, which regroups them into packets of one bucket.
+  constexpr std::size_t pending_max = 256;
+  std::uint32_t pending[pending_max + W];
+  std::size_t pending_count = 0;
+  const auto on_invalid = [&](std::size_t i) {
+    if constexpr (AnyHit) job.occluded[i] = 0;
+    else write_miss(job.hits, i);
+  };
+  const auto flush = [&] {
+    for_each_packet<Method, W>(r, pending, pending_count, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
+      RayPacket<Arch> bucket;
+      bucket.gather(r, ids, m);
+      M any;
+      const Best<Arch> best =
+          trace_packet<Method, Cull, AnyHit, Arch>(P, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
+      scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
+    });
+    pending_count = 0;
+  };
   // The fast path: W consecutive rays straight from the caller's arrays (a tail is
   // copied out first, so nothing past the end is read). A test that buckets rays by axis
-  // takes it only when the packet's valid rays share one bucket; other packets go through
-  // the bucketing path below, ray by ray.
+  // takes it only when the packet's valid rays share one bucket.
   for (std::size_t base = 0; base < r.count; base += W) {
     const std::size_t n = r.count - base < W ? r.count - base : W;
     for (std::size_t j = 0; j < W; ++j) idx[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
@@ -272,41 +294,27 @@ void run_ray_packets(const Job& job) {
     }
     int key = 0;
     if constexpr (Method::buckets_rays_by_axis) key = uniform_axis_key<Arch>(lanes_in, valid);
-    if (key >= 0) {
-      M any;
-      const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, lanes_in, valid, key, any);
-      const HitView& h = job.hits;
-      if constexpr (!AnyHit) {
-        if (n == W && h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan)) {
-          simd::store_unaligned_lanes<Arch>(h.t + base, best.t);
-          simd::store_unaligned_lanes<Arch>(h.u + base, best.U);
-          simd::store_unaligned_lanes<Arch>(h.v + base, best.V);
-          simd::store_unaligned_int_lanes<Arch>(h.prim + base, best.prim);
-          if (h.fan) simd::store_unaligned_int_lanes<Arch>(h.fan + base, best.fan);
-          continue;
-        }
-      }
-      scatter<Method, AnyHit, Arch>(job, best, any, idx, n);
+    if (key < 0) {
+      for (std::size_t j = 0; j < n; ++j) pending[pending_count++] = idx[j];
+      if (pending_count >= pending_max) flush();
       continue;
     }
-    // mixed buckets: regroup these rays by bucket
-    const RayView part{r.org_x + base, r.org_y + base, r.org_z + base, r.dir_x + base, r.dir_y + base, r.dir_z + base,
-                       r.tnear + base, r.tfar + base, n};
-    const auto on_invalid = [&](std::size_t i) {
-      if constexpr (AnyHit) job.occluded[base + i] = 0;
-      else write_miss(job.hits, base + i);
-    };
-    for_each_packet<Method, W>(part, on_invalid, [&](const std::uint32_t* local, std::size_t m, int k) {
-      std::uint32_t global[W];
-      for (std::size_t j = 0; j < m; ++j) global[j] = static_cast<std::uint32_t>(base + local[j]);
-      RayPacket<Arch> bucket;
-      bucket.gather(r, global, m);
-      M any;
-      const Best<Arch> best =
-          trace_packet<Method, Cull, AnyHit, Arch>(P, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
-      scatter<Method, AnyHit, Arch>(job, best, any, global, m);
-    });
+    M any;
+    const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, lanes_in, valid, key, any);
+    const HitView& h = job.hits;
+    if constexpr (!AnyHit) {
+      if (n == W && h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan)) {
+        simd::store_unaligned_lanes<Arch>(h.t + base, best.t);
+        simd::store_unaligned_lanes<Arch>(h.u + base, best.U);
+        simd::store_unaligned_lanes<Arch>(h.v + base, best.V);
+        simd::store_unaligned_int_lanes<Arch>(h.prim + base, best.prim);
+        if (h.fan) simd::store_unaligned_int_lanes<Arch>(h.fan + base, best.fan);
+        continue;
+      }
+    }
+    scatter<Method, AnyHit, Arch>(job, best, any, idx, n);
   }
+  if (pending_count) flush();
 }
 
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
@@ -325,7 +333,7 @@ void run_primitive_lanes(const Job& job) {
     else write_miss(job.hits, i);
   };
   // one ray at a time: a "packet" of width 1, broadcast
-  for_each_packet<Method, 1>(job.rays, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
+  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
     const std::size_t i = idx[0];
     simd::RayLanes<Arch> ray;
     ray.o[0] = F(job.rays.org_x[i]), ray.o[1] = F(job.rays.org_y[i]), ray.o[2] = F(job.rays.org_z[i]);

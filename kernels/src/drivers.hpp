@@ -65,13 +65,16 @@ inline bool ray_is_valid(const RayView& r, std::size_t i) {
          finite(dz) && (dx != 0.f || dy != 0.f || dz != 0.f) && r.tnear[i] <= r.tfar[i];  // false for NaN
 }
 
-inline void write_miss(const HitView& h, std::size_t i) {
-  if (h.t) h.t[i] = simd::inf;
-  if (h.u) h.u[i] = 0.f;
-  if (h.v) h.v[i] = 0.f;
-  if (h.prim) h.prim[i] = no_hit;
-  if (h.fan) h.fan[i] = 0;
+// Ray i's result, into every array the caller gave.
+inline void write_hit(const HitView& h, std::size_t i, float t, float u, float v, std::uint32_t prim,
+                      std::uint32_t fan) {
+  if (h.t) h.t[i] = t;
+  if (h.u) h.u[i] = u;
+  if (h.v) h.v[i] = v;
+  if (h.prim) h.prim[i] = prim;
+  if (h.fan) h.fan[i] = fan;
 }
+inline void write_miss(const HitView& h, std::size_t i) { write_hit(h, i, simd::inf, 0.f, 0.f, no_hit, 0); }
 
 }  // namespace
 
@@ -136,6 +139,23 @@ struct Best {
   using I = typename lanes<Arch>::I;
   F t = F(simd::inf), U = F(0.f), V = F(0.f), den = F(1.f);
   I prim = I(-1), fan = I(0);
+
+  // The lanes, stored for scalar access.
+  struct Spilled {
+    static constexpr std::size_t W = lanes<Arch>::width;
+    alignas(64) float t[W], U[W], V[W], den[W];
+    alignas(64) std::int32_t prim[W], fan[W];
+  };
+  Spilled spill() const {
+    Spilled s;
+    simd::store_lanes<Arch>(s.t, t);
+    simd::store_lanes<Arch>(s.U, U);
+    simd::store_lanes<Arch>(s.V, V);
+    simd::store_lanes<Arch>(s.den, den);
+    simd::store_int_lanes<Arch>(s.prim, prim);
+    simd::store_int_lanes<Arch>(s.fan, fan);
+    return s;
+  }
 };
 
 // ---- layout (a): W rays in the lanes, each primitive broadcast in turn ----
@@ -190,22 +210,11 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
     simd::store_mask_lanes<Arch>(hit, any);
     for (std::size_t j = 0; j < n; ++j) job.occluded[idx[j]] = hit[j] ? 1 : 0;
   } else {
-    alignas(64) float t[W], u[W], v[W];
-    alignas(64) std::int32_t prim[W], fan[W];
-    simd::store_lanes<Arch>(t, best.t);
-    simd::store_lanes<Arch>(u, best.U);
-    simd::store_lanes<Arch>(v, best.V);
-    simd::store_int_lanes<Arch>(prim, best.prim);
-    simd::store_int_lanes<Arch>(fan, best.fan);
-    const HitView& h = job.hits;
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t i = idx[j];
-      if (h.t) h.t[i] = t[j];
-      if (h.u) h.u[i] = u[j];
-      if (h.v) h.v[i] = v[j];
-      if (h.prim) h.prim[i] = static_cast<std::uint32_t>(prim[j]);
-      if (h.fan) h.fan[i] = Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u;
-    }
+    // U and V already hold u and v (trace_packet divides)
+    const auto s = best.spill();
+    for (std::size_t j = 0; j < n; ++j)
+      write_hit(job.hits, idx[j], s.t[j], s.U[j], s.V[j], static_cast<std::uint32_t>(s.prim[j]),
+                Method::reports_fan ? static_cast<std::uint32_t>(s.fan[j]) : 0u);
   }
 }
 
@@ -373,27 +382,14 @@ void run_primitive_lanes(const Job& job) {
       job.occluded[i] = any ? 1 : 0;
     } else {
       // reduce across lanes: the smallest (t, prim)
-      alignas(64) float t[W], U[W], V[W], den[W];
-      alignas(64) std::int32_t prim[W], fan[W];
-      simd::store_lanes<Arch>(t, best.t);
-      simd::store_lanes<Arch>(U, best.U);
-      simd::store_lanes<Arch>(V, best.V);
-      simd::store_lanes<Arch>(den, best.den);
-      simd::store_int_lanes<Arch>(prim, best.prim);
-      simd::store_int_lanes<Arch>(fan, best.fan);
+      const auto s = best.spill();
       std::size_t w = W;
       for (std::size_t j = 0; j < W; ++j)
-        if (prim[j] >= 0 && (w == W || t[j] < t[w] || (t[j] == t[w] && prim[j] < prim[w]))) w = j;
-      const HitView& h = job.hits;
-      if (w == W) {
-        write_miss(h, i);
-        return;
-      }
-      if (h.t) h.t[i] = t[w];
-      if (h.u) h.u[i] = U[w] / den[w];
-      if (h.v) h.v[i] = V[w] / den[w];
-      if (h.prim) h.prim[i] = static_cast<std::uint32_t>(prim[w]);
-      if (h.fan) h.fan[i] = Method::reports_fan ? static_cast<std::uint32_t>(fan[w]) : 0u;
+        if (s.prim[j] >= 0 && (w == W || s.t[j] < s.t[w] || (s.t[j] == s.t[w] && s.prim[j] < s.prim[w]))) w = j;
+      if (w == W) write_miss(job.hits, i);
+      else
+        write_hit(job.hits, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
+                  Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
     }
   });
 }

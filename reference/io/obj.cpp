@@ -1,9 +1,10 @@
 #include "obj.hpp"
 
+#include "read_text.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 namespace polyhit::io {
@@ -71,12 +72,6 @@ Obj parse_obj(const std::string& text, const std::string& file) {
   return obj;
 }
 
-Obj read_obj(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(path + ": cannot open the file");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_obj(s.str(), path);
-}
+Obj read_obj(const std::string& path) { return parse_obj(read_text(path), path); }
 
 }  // namespace polyhit::io

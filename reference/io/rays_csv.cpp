@@ -1,7 +1,8 @@
 #include "rays_csv.hpp"
 
+#include "read_text.hpp"
+
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -53,12 +54,6 @@ scenes::RaySet parse_rays_csv(const std::string& text, const std::string& file) 
   return rays;
 }
 
-scenes::RaySet read_rays_csv(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(path + ": cannot open the file");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_rays_csv(s.str(), path);
-}
+scenes::RaySet read_rays_csv(const std::string& path) { return parse_rays_csv(read_text(path), path); }
 
 }  // namespace polyhit::io

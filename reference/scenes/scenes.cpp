@@ -166,20 +166,29 @@ Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, R
   return m;
 }
 
+// A polygon through 2D points (x, y) in a random plane around a random centre.
+static void add_planar_polygon(Mesh& m, const std::vector<std::pair<float, float>>& points, Rng& rng) {
+  Vec3 e1, e2;
+  random_frame(rng, e1, e2);
+  const Vec3 c{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
+  std::vector<std::uint32_t> f;
+  for (auto [x, y] : points) {
+    f.push_back(static_cast<std::uint32_t>(m.positions.size()));
+    m.positions.push_back(add(c, add(scale(e1, x), scale(e2, y))));
+  }
+  m.add_face(f);
+}
+
 Mesh star_polygons(std::size_t n, int points, Rng& rng) {
   Mesh m;
   for (std::size_t p = 0; p < n; ++p) {
-    Vec3 e1, e2;
-    random_frame(rng, e1, e2);
-    const Vec3 c{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
     const float outer = uniform(rng, 0.3f, 0.6f), inner = outer * uniform(rng, 0.2f, 0.6f);
-    std::vector<std::uint32_t> f;
+    std::vector<std::pair<float, float>> xy;
     for (int k = 0; k < 2 * points; ++k) {
       const float a = pi * static_cast<float>(k) / static_cast<float>(points), r = k % 2 ? inner : outer;
-      f.push_back(static_cast<std::uint32_t>(m.positions.size()));
-      m.positions.push_back(add(c, add(scale(e1, r * std::cos(a)), scale(e2, r * std::sin(a)))));
+      xy.push_back({r * std::cos(a), r * std::sin(a)});
     }
-    m.add_face(f);
+    add_planar_polygon(m, xy, rng);
   }
   return m;
 }
@@ -187,17 +196,13 @@ Mesh star_polygons(std::size_t n, int points, Rng& rng) {
 Mesh self_intersecting_polygons(std::size_t n, int vertices, Rng& rng) {
   Mesh m;
   for (std::size_t p = 0; p < n; ++p) {
-    Vec3 e1, e2;
-    random_frame(rng, e1, e2);
-    const Vec3 c{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-    std::vector<std::uint32_t> f;
     // random points in a disc, in random order: almost always self-intersecting
+    std::vector<std::pair<float, float>> xy;
     for (int k = 0; k < vertices; ++k) {
       const float a = uniform(rng, 0, 2 * pi), r = 0.5f * std::sqrt(uniform(rng));
-      f.push_back(static_cast<std::uint32_t>(m.positions.size()));
-      m.positions.push_back(add(c, add(scale(e1, r * std::cos(a)), scale(e2, r * std::sin(a)))));
+      xy.push_back({r * std::cos(a), r * std::sin(a)});
     }
-    m.add_face(f);
+    add_planar_polygon(m, xy, rng);
   }
   return m;
 }

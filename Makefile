@@ -25,7 +25,8 @@ sanitize: deps
 	@cmake --preset libfuzzer >/dev/null
 	@cmake --build --preset libfuzzer -j $(JOBS)
 	@mkdir -p build-fuzz/corpus
-	@./build-fuzz/bin/polyhit_libfuzzer -max_total_time=30 -rss_limit_mb=4096 -print_final_stats=1 build-fuzz/corpus \
+	@./build-fuzz/bin/polyhit_libfuzzer -max_total_time=30 -rss_limit_mb=4096 -print_final_stats=1 \
+	  -artifact_prefix=build-fuzz/ build-fuzz/corpus tests/libfuzzer/corpus \
 	  > build-fuzz/libfuzzer.log 2>&1; status=$$?; tail -4 build-fuzz/libfuzzer.log; exit $$status
 
 bench: build

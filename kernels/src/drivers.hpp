@@ -360,8 +360,9 @@ void run_primitive_lanes(const Job& job) {
         const I counts = simd::load_int_lanes<Arch>(B.count.data() + b * block_lanes + sub);
         const M real = LanePrims<Arch>::int_less(I(-1), pid);
         if (simd::none(real)) break;  // the rest of the block is padding
-        const LanePrims<Arch> prim{B.head.data() + block.head + sub, B.slots.data() + block.slots + sub,
-                                   P.slot_floats, block.max_count, counts};
+        // triangles have no slots: no pointer arithmetic on the empty array's null data()
+        const float* slots = B.slots.empty() ? nullptr : B.slots.data() + block.slots + sub;
+        const LanePrims<Arch> prim{B.head.data() + block.head + sub, slots, P.slot_floats, block.max_count, counts};
         simd::Candidate<Arch> c;
         const M hit = Method::template test<Cull, Arch>(real, rd, prim, block.key, c);
         if constexpr (AnyHit) {

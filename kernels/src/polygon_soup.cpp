@@ -11,6 +11,7 @@
 #include "polyhit/polygon/winding.hpp"
 #include "polyhit/polygon/winding_angle.hpp"
 #include "convexity.hpp"
+#include "newell.hpp"
 #include "prepared.hpp"
 
 namespace polyhit {
@@ -96,16 +97,12 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     const auto poly = polygon(f);
     const std::size_t n = poly.size();
     // Newell's normal and the centroid, in double
-    double nrm[3] = {0, 0, 0}, c[3] = {0, 0, 0}, lo[3], hi[3];
+    double nrm[3], c[3] = {0, 0, 0}, lo[3], hi[3];
+    detail::newell_normal(poly, nrm);
     for (int a = 0; a < 3; ++a) lo[a] = hi[a] = component(poly[0], a);
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3& p = poly[i];
-      const Vec3& q = poly[(i + 1) % n];
-      nrm[0] += (double(p.y) - q.y) * (double(p.z) + q.z);
-      nrm[1] += (double(p.z) - q.z) * (double(p.x) + q.x);
-      nrm[2] += (double(p.x) - q.x) * (double(p.y) + q.y);
       for (int a = 0; a < 3; ++a) {
-        const double v = component(p, a);
+        const double v = component(poly[i], a);
         c[a] += v / n;
         lo[a] = std::min(lo[a], v), hi[a] = std::max(hi[a], v);
       }

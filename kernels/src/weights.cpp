@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "convexity.hpp"
+#include "newell.hpp"
 
 namespace polyhit {
 
@@ -16,14 +17,8 @@ struct Planar {
 };
 
 Planar to_plane(std::span<const Vec3> poly, const Vec3& p) {
-  const std::size_t n = poly.size();
-  double nrm[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 &a = poly[i], &b = poly[(i + 1) % n];
-    nrm[0] += (double(a.y) - b.y) * (double(a.z) + b.z);
-    nrm[1] += (double(a.z) - b.z) * (double(a.x) + b.x);
-    nrm[2] += (double(a.x) - b.x) * (double(a.y) + b.y);
-  }
+  double nrm[3];
+  detail::newell_normal(poly, nrm);
   const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
   if (len == 0) throw Error("vertex_weights: the polygon has zero area");
   for (double& c : nrm) c /= len;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -131,6 +132,13 @@ struct Row {
   std::string skipped;
 
   double agreement() const { return judged ? double(judged_agree) / judged : 1.0; }
+  // median, p99 and max of the t errors in ulps
+  std::array<std::uint32_t, 3> ulp_quantiles() const {
+    std::vector<std::uint32_t> u = ulps;
+    std::sort(u.begin(), u.end());
+    const auto q = [&](double p) { return u.empty() ? 0u : u[std::min(u.size() - 1, std::size_t(p * u.size()))]; };
+    return {q(0.5), q(0.99), u.empty() ? 0u : u.back()};
+  }
   bool failed() const {
     if (!skipped.empty()) return false;
     return cross_isa_mismatch > 0 || (watertight_claimed && (cracks > 0 || double_hits > 0)) ||
@@ -285,25 +293,20 @@ void print_table(const std::vector<Row>& rows) {
                   r.workload.c_str(), r.skipped.c_str());
       continue;
     }
-    std::vector<std::uint32_t> u = r.ulps;
-    std::sort(u.begin(), u.end());
-    const auto q = [&](double p) { return u.empty() ? 0u : u[std::min(u.size() - 1, std::size_t(p * u.size()))]; };
+    const auto ulp = r.ulp_quantiles();
     const auto pct = [&](std::size_t x) { return r.rays ? 100.0 * double(x) / double(r.rays) : 0.0; };
     std::printf("%-9s %-16s %-7s %-17s %9zu %7.2f %8.2f %9.4f | %6zu %6zu %6zu %6zu | %6zu %6zu %6zu | %6zu %6zu %6zu | "
                 "%5u %5u %6u %5s %5s %s\n",
                 r.prims.c_str(), r.test.c_str(), r.isa.c_str(), r.workload.c_str(), r.rays, pct(r.ours_hits),
                 r.embree_compared ? pct(r.embree_hits) : 0.0, r.embree_compared ? 100 * r.agreement() : 0.0,
                 r.ours_right, r.embree_right, r.both_wrong, r.boundary, r.ours_false_hit, r.ours_false_miss,
-                r.ours_wrong_prim, r.embree_false_hit, r.embree_false_miss, r.embree_wrong_prim, q(0.5), q(0.99),
-                u.empty() ? 0u : u.back(), r.watertight_claimed ? std::to_string(r.cracks).c_str() : "-",
+                r.ours_wrong_prim, r.embree_false_hit, r.embree_false_miss, r.embree_wrong_prim, ulp[0], ulp[1],
+                ulp[2], r.watertight_claimed ? std::to_string(r.cracks).c_str() : "-",
                 r.watertight_claimed ? std::to_string(r.double_hits).c_str() : "-", r.failed() ? "FAIL" : "ok");
   }
 }
 
 nlohmann::json to_json(const Row& r) {
-  std::vector<std::uint32_t> u = r.ulps;
-  std::sort(u.begin(), u.end());
-  const auto q = [&](double p) { return u.empty() ? 0u : u[std::min(u.size() - 1, std::size_t(p * u.size()))]; };
   nlohmann::json j = {{"prims", r.prims}, {"test", r.test}, {"isa", r.isa}, {"workload", r.workload}};
   if (!r.skipped.empty()) {
     j["skipped"] = r.skipped;
@@ -321,7 +324,8 @@ nlohmann::json to_json(const Row& r) {
                         {"wrong_prim", r.ours_wrong_prim}};
   j["embree_vs_exact"] = {{"false_hit", r.embree_false_hit}, {"false_miss", r.embree_false_miss},
                           {"wrong_prim", r.embree_wrong_prim}};
-  j["t_ulps"] = {{"median", q(0.5)}, {"p99", q(0.99)}, {"max", u.empty() ? 0u : u.back()}};
+  const auto ulp = r.ulp_quantiles();
+  j["t_ulps"] = {{"median", ulp[0]}, {"p99", ulp[1]}, {"max", ulp[2]}};
   j["uv_abs_max"] = r.uv_reported ? nlohmann::json(r.uv_abs_max) : nlohmann::json(nullptr);
   j["cross_isa_mismatch"] = r.cross_isa_mismatch;
   j["cracks"] = r.watertight_claimed ? nlohmann::json(r.cracks) : nlohmann::json(nullptr);

@@ -18,10 +18,14 @@ add_library(polyhit_exact STATIC exact/oracle.cpp)
 target_include_directories(polyhit_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_exact PUBLIC polyhit::kernels PRIVATE CGAL::CGAL)
 
-add_library(polyhit_fuzz STATIC fuzz/workloads.cpp fuzz/fuzz.cpp fuzz/replay.cpp)
+add_library(polyhit_fuzz STATIC fuzz/judging.cpp fuzz/workloads.cpp fuzz/fuzz.cpp fuzz/replay.cpp)
 target_include_directories(polyhit_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_fuzz PUBLIC polyhit_embree polyhit_exact polyhit_io PRIVATE nlohmann_json::nlohmann_json
                       $<BUILD_INTERFACE:xsimd> Threads::Threads)
 
-add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp cli/fuzz.cpp)
-target_link_libraries(polyhit PRIVATE polyhit_io polyhit_fuzz CLI11::CLI11)
+add_library(polyhit_sweep STATIC sweep/points.cpp sweep/sweep.cpp)
+target_include_directories(polyhit_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyhit_sweep PUBLIC polyhit_fuzz PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:xsimd>)
+
+add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp cli/fuzz.cpp cli/sweep.cpp)
+target_link_libraries(polyhit PRIVATE polyhit_io polyhit_fuzz polyhit_sweep CLI11::CLI11)

@@ -114,6 +114,19 @@ foreach(prims triangles polygons)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_check.cmake)
 endforeach()
 
+# Short sweeps: the stability guarantees (every sweep also checks no NaN and ISA identity).
+if(POLYHIT_SANITIZE)
+  set(sweep_rays 60)
+else()
+  set(sweep_rays 400)
+endif()
+foreach(sweep edge-distance shared-edges grazing magnitude sliver poly-shared-edges poly-vertex-on-ray poly-concave
+              poly-self-intersecting poly-nonplanar poly-size winding-angle-error)
+  add_test(NAME sweep_${sweep}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:polyhit> -DSWEEP=${sweep} -DRAYS=${sweep_rays}
+                   -DJSON=${CMAKE_CURRENT_BINARY_DIR}/sweep_${sweep}.json -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_check.cmake)
+endforeach()
+
 # The libFuzzer target (clang only): cmake -DPOLYHIT_LIBFUZZER=ON with CXX=clang++.
 if(POLYHIT_LIBFUZZER)
   add_executable(polyhit_libfuzzer libfuzzer/fuzz_target.cpp)

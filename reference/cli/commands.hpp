@@ -9,5 +9,6 @@ void add_trace(CLI::App& app);
 void add_info(CLI::App& app);
 void add_demo(CLI::App& app);
 void add_fuzz(CLI::App& app);
+void add_sweep(CLI::App& app);
 
 }  // namespace polyhit::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   polyhit::cli::add_info(app);
   polyhit::cli::add_demo(app);
   polyhit::cli::add_fuzz(app);
+  polyhit::cli::add_sweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,7 +23,7 @@ constexpr float inf = std::numeric_limits<float>::infinity();
 
 // 2D coordinates after dropping the dominant axis of the Newell normal, and its sign
 void project(const std::vector<Vec3>& p, std::vector<double>& x, std::vector<double>& y, double& orientation) {
-  double n[3] = {0, 0, 0};
+  double n[3] = {0, 0, 0}, n_fallback[3] = {0, 0, 1};
   const std::size_t m = p.size();
   for (std::size_t i = 0; i < m; ++i) {
     const Vec3 &a = p[i], &b = p[(i + 1) % m];
@@ -31,6 +31,18 @@ void project(const std::vector<Vec3>& p, std::vector<double>& x, std::vector<dou
     n[1] += (double(a.z) - b.z) * (double(a.x) + b.x);
     n[2] += (double(a.x) - b.x) * (double(a.y) + b.y);
   }
+  // a bowtie's lobes cancel in the Newell sum: then the largest fan term decides the plane
+  double largest = 0, sum = 0;
+  for (std::size_t i = 1; i + 1 < m; ++i) {
+    const Vec3 &o = p[0], &a = p[i], &b = p[i + 1];
+    const double u[3] = {double(a.x) - o.x, double(a.y) - o.y, double(a.z) - o.z};
+    const double v[3] = {double(b.x) - o.x, double(b.y) - o.y, double(b.z) - o.z};
+    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    sum += len;
+    if (len > largest) largest = len, n_fallback[0] = c[0], n_fallback[1] = c[1], n_fallback[2] = c[2];
+  }
+  if (std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) < 1e-3 * sum) n[0] = n_fallback[0], n[1] = n_fallback[1], n[2] = n_fallback[2];
   const int axis = std::abs(n[0]) >= std::abs(n[1]) ? (std::abs(n[0]) >= std::abs(n[2]) ? 0 : 2)
                                                     : (std::abs(n[1]) >= std::abs(n[2]) ? 1 : 2);
   orientation = n[axis] >= 0 ? 1 : -1;

@@ -331,3 +331,22 @@ std::string describe_polygon(const Polygon& poly, const Ray& ray) {
 }
 
 }  // namespace polyhit::exact
+
+namespace polyhit::exact {
+
+bool turns_one_way(const std::vector<Vec3>& poly, int axis) {
+  const std::size_t m = poly.size();
+  using P2 = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  const auto project = [&](const Vec3& v) {
+    return P2(component(v, (axis + 1) % 3), component(v, (axis + 2) % 3));
+  };
+  int sign = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const int s = static_cast<int>(CGAL::orientation(project(poly[i]), project(poly[(i + 1) % m]), project(poly[(i + 2) % m])));
+    if (s != 0 && sign != 0 && s != sign) return false;
+    if (s != 0) sign = s;
+  }
+  return true;
+}
+
+}  // namespace polyhit::exact

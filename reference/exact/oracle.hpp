@@ -77,6 +77,10 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
 std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray);
 std::string describe_polygon(const Polygon& poly, const Ray& ray);
 
+// True when every turn of the polygon (its consecutive vertex triples, projected by
+// dropping `axis`) that is not straight turns the same way, by exact orientation.
+bool turns_one_way(const std::vector<Vec3>& poly, int axis);
+
 // Distance between two floats in units in the last place (0 for equal; large for inf).
 std::uint32_t ulp_distance(float a, float b);
 

@@ -44,7 +44,8 @@ RaySet mostly_misses(const Mesh& m, std::size_t n, int hits, Rng& rng) {
   return out;
 }
 
-// Rays from inside a closed sphere (near its centre) at the targets: one crossing each.
+}  // namespace
+
 RaySet from_inside(const std::vector<Vec3>& targets, Vec3 centre, float jitter, Rng& rng) {
   RaySet out;
   for (const Vec3& t : targets) {
@@ -91,8 +92,6 @@ Case boundary_case(Prims prims, const std::string& name, bool vertices, Vec3 off
   }
   return c;
 }
-
-}  // namespace
 
 const std::vector<std::string>& workload_names(Prims prims) {
   static const std::vector<std::string> tri = {"uniform", "hit-heavy", "miss-heavy", "edge",   "vertex",

@@ -28,4 +28,15 @@ const std::vector<std::string>& workload_names(Prims prims);
 std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_t rays, std::uint64_t seed,
                                 const scenes::Mesh* scene = nullptr);
 
+// ---- the pieces, for the sweeps ----
+// Rays from inside a closed sphere (near its centre) at the targets: one crossing each.
+scenes::RaySet from_inside(const std::vector<Vec3>& targets, Vec3 centre, float jitter, scenes::Rng& rng);
+// The targets that keep `margin` inside the grid's square [lo, lo + 1]^2.
+std::vector<Vec3> inner(const std::vector<Vec3>& pts, Vec3 lo, float margin);
+// Rays at the targets from above or below the plane z = z0, at least 0.2 in cos from grazing.
+scenes::RaySet through_plane(const std::vector<Vec3>& targets, scenes::Rng& rng);
+// The surface for edge/vertex/far, moved by `offset`, with n rays at its shared edges or
+// vertices: a closed sphere of triangles, or a grid of quads for polygons.
+Case boundary_case(Prims prims, const std::string& name, bool vertices, Vec3 offset, std::size_t n, scenes::Rng& rng);
+
 }  // namespace polyhit::fuzz

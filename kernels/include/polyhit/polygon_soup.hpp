@@ -48,6 +48,7 @@ class PolygonSoup {
   }
   Vec3 normal(std::size_t f) const { return planes_[f].normal; }       // the Newell normal
   Vec3 plane_point(std::size_t f) const { return planes_[f].centre; }  // n.(x - c) = 0
+  float normal_length(std::size_t f) const { return planes_[f].length; }  // |n|, rounded once
   bool is_convex(std::size_t f) const { return planes_[f].convex; }
 
   void prepare(PolygonTest test) const;

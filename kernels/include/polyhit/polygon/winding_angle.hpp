@@ -31,6 +31,29 @@ struct WindingAngle : simd::PlainRay {
   }
 
 
+  // The sum of the signed angles the edges subtend at p (relative to c), in the order the
+  // kernel adds them: `vertex(i, k)` is coordinate k of vertex i - c (i = count is vertex
+  // 0 again), `live(i)` whether edge i exists in this lane. Public so that the sweeps can
+  // measure its accumulated error against the exact winding number.
+  template <class Arch, class Vertex, class Live>
+  static typename simd::lanes<Arch>::F angle_sum(const typename simd::lanes<Arch>::F n[3],
+                                                 typename simd::lanes<Arch>::F len,
+                                                 const typename simd::lanes<Arch>::F p[3], int count,
+                                                 const Vertex& vertex, const Live& live) {
+    using F = typename simd::lanes<Arch>::F;
+    F a[3] = {vertex(0, 0) - p[0], vertex(0, 1) - p[1], vertex(0, 2) - p[2]};
+    F sum(0.f);
+    for (int i = 0; i < count; ++i) {
+      const F b[3] = {vertex(i + 1, 0) - p[0], vertex(i + 1, 1) - p[1], vertex(i + 1, 2) - p[2]};
+      const F sine = n[0] * (a[1] * b[2] - a[2] * b[1]) + n[1] * (a[2] * b[0] - a[0] * b[2]) +
+                     n[2] * (a[0] * b[1] - a[1] * b[0]);
+      const F cosine = len * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+      sum = sum + simd::select(live(i), simd::atan2<Arch>(sine, cosine), F(0.f));
+      a[0] = b[0], a[1] = b[1], a[2] = b[2];
+    }
+    return sum;
+  }
+
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
                                              const Fetch& prim, int, simd::Candidate<Arch>& hit) {
@@ -41,17 +64,9 @@ struct WindingAngle : simd::PlainRay {
     const F t = hit.t;
 
     const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
-    const F len = prim(nlen);
-    F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};
-    F sum(0.f);
-    for (int i = 0; i < prim.max_count(); ++i) {
-      const F b[3] = {prim.slot(i + 1, vx) - p[0], prim.slot(i + 1, vy) - p[1], prim.slot(i + 1, vz) - p[2]};
-      const F sine = n[0] * (a[1] * b[2] - a[2] * b[1]) + n[1] * (a[2] * b[0] - a[0] * b[2]) +
-                     n[2] * (a[0] * b[1] - a[1] * b[0]);
-      const F cosine = len * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-      sum = sum + simd::select(prim.live(i), simd::atan2<Arch>(sine, cosine), F(0.f));
-      a[0] = b[0], a[1] = b[1], a[2] = b[2];
-    }
+    const F sum = angle_sum<Arch>(
+        n, prim(nlen), p, prim.max_count(), [&](int i, int k) { return prim.slot(i, vx + k); },
+        [&](int i) { return prim.live(i); });
     return valid & (simd::abs(sum) >= F(3.14159265f));
   }
 };

@@ -1,0 +1,189 @@
+#include "judging.hpp"
+
+#include <bit>
+
+#include "exact/oracle.hpp"
+
+namespace polyhit::fuzz {
+
+unsigned thread_count(unsigned requested) {
+  return requested ? requested : std::max(1u, std::thread::hardware_concurrency());
+}
+
+RayView slice(const RayView& r, std::size_t b, std::size_t e) {
+  return {r.org_x + b, r.org_y + b, r.org_z + b, r.dir_x + b, r.dir_y + b, r.dir_z + b, r.tnear + b, r.tfar + b, e - b};
+}
+
+bool Results::same(const Results& o, std::size_t i) const {
+  const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
+  return prim[i] == o.prim[i] && bits(t[i]) == bits(o.t[i]) && bits(u[i]) == bits(o.u[i]) && bits(v[i]) == bits(o.v[i]);
+}
+
+std::vector<TestRef> tests_for(bool polygons, const std::string& which) {
+  std::vector<TestRef> out;
+  if (!polygons) {
+    for (TriangleTest t : all_triangle_tests)
+      out.push_back({std::string(to_string(t)), false, int(t), t == TriangleTest::watertight, true});
+  } else {
+    for (PolygonTest t : all_polygon_tests)
+      out.push_back({std::string(to_string(t)), true, int(t), t == PolygonTest::winding, reports_barycentrics(t)});
+  }
+  if (which != "all") {
+    std::erase_if(out, [&](const TestRef& t) { return t.name != which; });
+    if (out.empty()) throw Error("--test: unknown " + std::string(polygons ? "polygon" : "triangle") + " test '" + which + "'");
+  }
+  return out;
+}
+
+std::vector<Isa> isas_for(const std::string& which) {
+  if (which == "all") return supported_isas();
+  const auto isa = parse_isa(which);
+  if (!isa) throw Error("--isa: unknown ISA '" + which + "'");
+  return {resolve_isa(*isa)};
+}
+
+AnySoup::AnySoup(const scenes::Mesh& m, bool polygons, float planarity_tolerance) {
+  if (polygons) poly.emplace(m.positions, m.offsets, m.indices, planarity_tolerance);
+  else tri.emplace(m.positions, m.indices);
+}
+
+std::string AnySoup::refusal(const TestRef& t) const {
+  if (!t.polygon) return "";
+  try {
+    poly->prepare(PolygonTest(t.id));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void run_test(const AnySoup& soup, const TestRef& t, const RayView& rays, Results& out, Isa isa, unsigned threads) {
+  parallel(rays.count, threads, [&](std::size_t b, std::size_t e) {
+    if (t.polygon) {
+      PolygonOptions o;
+      o.test = PolygonTest(t.id), o.isa = isa;
+      intersect(*soup.poly, slice(rays, b, e), out.view(b, e), o);
+    } else {
+      TriangleOptions o;
+      o.test = TriangleTest(t.id), o.isa = isa;
+      intersect(*soup.tri, slice(rays, b, e), out.view(b, e), o);
+    }
+  });
+}
+
+std::vector<int> claims(const scenes::Mesh& m, const RayView& rays, unsigned threads, const OccludedOne& occluded_one) {
+  std::vector<int> n(rays.count, 0);
+  std::vector<std::uint8_t> hit(rays.count);
+  for (std::size_t f = 0; f < m.faces(); ++f) {
+    scenes::Mesh one;
+    one.positions = m.face(f);
+    std::vector<std::uint32_t> idx(one.positions.size());
+    for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    one.add_face(idx);
+    parallel(rays.count, threads, [&](std::size_t b, std::size_t e) {
+      occluded_one(one, slice(rays, b, e), std::span<std::uint8_t>(hit.data() + b, e - b));
+    });
+    for (std::size_t i = 0; i < rays.count; ++i) n[i] += hit[i];
+  }
+  return n;
+}
+
+std::vector<int> claims(const scenes::Mesh& m, const TestRef& t, const RayView& rays, Isa isa, unsigned threads) {
+  return claims(m, rays, threads, [&](const scenes::Mesh& one, const RayView& r, std::span<std::uint8_t> out) {
+    if (t.polygon) {
+      PolygonOptions o;
+      o.test = PolygonTest(t.id), o.isa = isa;
+      occluded(PolygonSoup(one.positions, one.offsets, one.indices), r, out, o);
+    } else {
+      TriangleOptions o;
+      o.test = TriangleTest(t.id), o.isa = isa;
+      occluded(TriangleSoup(one.positions, one.indices), r, out, o);
+    }
+  });
+}
+
+namespace {
+
+template <class Trace>
+std::vector<Truth> judge_rays(std::size_t n, unsigned threads, Trace&& trace) {
+  std::vector<Truth> out(n);
+  parallel(n, threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const exact::RayResult r = trace(i);
+      Truth t{r.valid, r.closest >= 0, r.closest_is_tie, !r.valid || (r.margin >= 1e-4 && r.t_gap >= 1e-4),
+              no_hit, 0, 0, 0, 0, 0};
+      // per point (t value): one sheet, or as many as contain it strictly inside (a flat fold)
+      for (std::size_t h = 0, inside = 0; h < r.hits.size(); ++h) {
+        inside += r.hits[h].where == exact::Where::inside;
+        if (h + 1 == r.hits.size() || r.hits[h + 1].t != r.hits[h].t) t.crossings += int(std::max<std::size_t>(1, inside)), inside = 0;
+      }
+      if (t.hit) {
+        const exact::Hit& h = r.hits[static_cast<std::size_t>(r.closest)];
+        t.prim = h.prim, t.t = h.t, t.u = h.u, t.v = h.v, t.winding = h.winding;
+      }
+      out[i] = t;
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
+Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& soup, unsigned threads) {
+  const auto exact_ray = [&](std::size_t i) {
+    return exact::Ray{rays.origin(i), rays.direction(i), rays.tnear[i], rays.tfar[i]};
+  };
+  Oracle o;
+  if (soup.tri) {
+    std::vector<std::array<Vec3, 3>> tris;
+    for (std::size_t f = 0; f < m.faces(); ++f) {
+      const auto v = m.face(f);
+      tris.push_back({v[0], v[1], v[2]});
+    }
+    o.nonzero = judge_rays(rays.size(), threads, [&](std::size_t i) { return exact::trace_triangles(tris, exact_ray(i)); });
+    return o;
+  }
+  std::vector<exact::Polygon> polys;
+  for (std::size_t f = 0; f < m.faces(); ++f) polys.push_back({m.face(f), soup.poly->normal(f), soup.poly->plane_point(f)});
+  for (const exact::FillRule rule : {exact::FillRule::nonzero, exact::FillRule::even_odd})
+    (rule == exact::FillRule::nonzero ? o.nonzero : o.even_odd) = judge_rays(
+        rays.size(), threads, [&](std::size_t i) { return exact::trace_polygons(polys, exact_ray(i), rule); });
+  return o;
+}
+
+void count_claims(const Truth& truth, int claims, std::size_t& cracks, std::size_t& double_hits) {
+  if (!truth.valid) return;
+  cracks += claims < truth.crossings;
+  double_hits += claims > truth.crossings;
+}
+
+Verdict classify(const Truth& truth, bool hit, std::uint32_t prim) {
+  if (!truth.valid) return hit ? Verdict::false_hit : Verdict::right;
+  if (truth.tie) return Verdict::tie;
+  if (hit && !truth.hit) return Verdict::false_hit;
+  if (!hit && truth.hit) return Verdict::false_miss;
+  if (hit && prim != truth.prim) return Verdict::wrong_prim;
+  return Verdict::right;
+}
+
+const char* to_string(Verdict v) {
+  static const char* names[] = {"right", "false_hit", "false_miss", "wrong_prim", "tie"};
+  return names[int(v)];
+}
+
+Verdict Tally::add(const Truth& truth, bool hit, std::uint32_t prim, float t) {
+  const Verdict v = classify(truth, hit, prim);
+  ++rays;
+  false_hit += v == Verdict::false_hit, false_miss += v == Verdict::false_miss, wrong_prim += v == Verdict::wrong_prim;
+  if (hit && truth.hit && !truth.tie && prim == truth.prim) ulps.push_back(exact::ulp_distance(t, truth.t));
+  return v;
+}
+
+std::array<std::uint32_t, 3> Tally::ulp_quantiles() const {
+  std::vector<std::uint32_t> u = ulps;
+  std::sort(u.begin(), u.end());
+  const auto q = [&](double p) { return u.empty() ? 0u : u[std::min(u.size() - 1, std::size_t(p * u.size()))]; };
+  return {q(0.5), q(0.99), u.empty() ? 0u : u.back()};
+}
+
+}  // namespace polyhit::fuzz

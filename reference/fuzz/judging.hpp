@@ -1,0 +1,117 @@
+// reference/fuzz/judging.hpp: what the fuzz and the sweeps share: running a test over a
+// case, asking the exact oracle what it should have returned, and classifying the answer.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "polyhit/polyhit.hpp"
+#include "scenes/scenes.hpp"
+
+namespace polyhit::fuzz {
+
+unsigned thread_count(unsigned requested);  // 0: every core
+
+// Runs f(begin, end) over [0, n) in `threads` contiguous slices.
+template <class F>
+void parallel(std::size_t n, unsigned threads, F&& f) {
+  if (threads <= 1 || n < 1024) return f(std::size_t{0}, n);
+  std::vector<std::thread> pool;
+  const std::size_t step = (n + threads - 1) / threads;
+  for (unsigned k = 0; k < threads; ++k) {
+    const std::size_t b = k * step, e = std::min(n, b + step);
+    if (b < e) pool.emplace_back([&, b, e] { f(b, e); });
+  }
+  for (auto& t : pool) t.join();
+}
+
+RayView slice(const RayView& r, std::size_t b, std::size_t e);
+
+// One closest-hit result per ray.
+struct Results {
+  std::vector<float> t, u, v;
+  std::vector<std::uint32_t> prim;
+  explicit Results(std::size_t n = 0) : t(n), u(n), v(n), prim(n) {}
+  HitView view(std::size_t b, std::size_t e) { return {t.data() + b, u.data() + b, v.data() + b, prim.data() + b, nullptr, e - b}; }
+  bool hit(std::size_t i) const { return prim[i] != no_hit; }
+  // bit-for-bit equal results for ray i
+  bool same(const Results& o, std::size_t i) const;
+};
+
+// A test by name, for either kind of primitive.
+struct TestRef {
+  std::string name;
+  bool polygon;
+  int id;           // TriangleTest or PolygonTest
+  bool watertight;  // documented to partition shared edges and vertices
+  bool reports_uv;
+  bool even_odd() const { return polygon && id == int(PolygonTest::crossing); }
+};
+std::vector<TestRef> tests_for(bool polygons, const std::string& which);  // "all" or one name
+std::vector<Isa> isas_for(const std::string& which);                      // "all" (this CPU's) or one
+
+// The soup a test runs on. Polygon tests that refuse the scene throw from prepare().
+struct AnySoup {
+  std::optional<TriangleSoup> tri;
+  std::optional<PolygonSoup> poly;
+  AnySoup(const scenes::Mesh& m, bool polygons, float planarity_tolerance = default_planarity_tolerance);
+  // The test's refusal of this soup ("" when it accepts it).
+  std::string refusal(const TestRef& t) const;
+};
+
+void run_test(const AnySoup& soup, const TestRef& t, const RayView& rays, Results& out, Isa isa, unsigned threads);
+
+// Per-ray count of primitives that accept the ray, asking each primitive alone:
+// `occluded_one(face, rays, out)` answers for a one-face mesh.
+using OccludedOne = std::function<void(const scenes::Mesh&, const RayView&, std::span<std::uint8_t>)>;
+std::vector<int> claims(const scenes::Mesh& m, const RayView& rays, unsigned threads, const OccludedOne& occluded_one);
+// ... with a polyhit test as the per-primitive test.
+std::vector<int> claims(const scenes::Mesh& m, const TestRef& t, const RayView& rays, Isa isa, unsigned threads);
+
+// What the exact oracle says a test should return for one ray.
+struct Truth {
+  bool valid;
+  bool hit;
+  bool tie;    // the tie rule decides: boundary point, t at tnear/tfar, or equal t
+  bool clear;  // margin and t gap >= 10^-4: far enough from every boundary for float tests to agree
+  std::uint32_t prim;
+  float t;
+  double u, v;
+  int winding;    // polygons: the closest hit's winding number
+  int crossings;  // sheets of surface the line meets in range: per distinct t, 1 or the hits strictly inside
+};
+
+// On a surface of adjacent primitives, a ray needs one claim per point where its line
+// meets the surface (one, unless the surface folds): fewer is a crack, more a double hit.
+void count_claims(const Truth& truth, int claims, std::size_t& cracks, std::size_t& double_hits);
+
+// The oracle over a whole case: the nonzero rule (triangles; winding tests), and for
+// polygons also the even-odd rule (the crossing test).
+struct Oracle {
+  std::vector<Truth> nonzero, even_odd;
+  const std::vector<Truth>& for_test(const TestRef& t) const { return t.even_odd() ? even_odd : nonzero; }
+};
+Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& soup, unsigned threads);
+
+enum class Verdict { right, false_hit, false_miss, wrong_prim, tie };
+Verdict classify(const Truth& truth, bool hit, std::uint32_t prim);
+const char* to_string(Verdict v);
+
+// Wrong decisions against the oracle, and the t error of the right ones.
+struct Tally {
+  std::size_t rays = 0, false_hit = 0, false_miss = 0, wrong_prim = 0;
+  std::vector<std::uint32_t> ulps;
+  // Counts the verdict; returns it.
+  Verdict add(const Truth& truth, bool hit, std::uint32_t prim, float t);
+  std::size_t wrong() const { return false_hit + false_miss + wrong_prim; }
+  std::array<std::uint32_t, 3> ulp_quantiles() const;  // median, p99, max
+};
+
+}  // namespace polyhit::fuzz

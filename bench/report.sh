@@ -1,7 +1,54 @@
 #!/usr/bin/env bash
-# make report: the main job. For now it traces the built-in demo scene with every test;
-# the fuzz, benchmark, sweeps and charts join it as they land.
+# make report: the main job. After `make build` (deps and the Release build), a moderate
+# fuzz of every test and workload in both Embree modes, a short bench of the headline
+# cases, every sweep, the charts, and report/REPORT.md. One progress line per stage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./build/bin/polyhit info
-./build/bin/polyhit demo
+BIN=build/bin
+DATA=report/data
+FUZZ_TRI_RAYS=${FUZZ_TRI_RAYS:-100000}
+FUZZ_POLY_RAYS=${FUZZ_POLY_RAYS:-25000}
+SWEEP_RAYS=${SWEEP_RAYS:-10000}
+rm -rf report.tmp && mkdir -p report.tmp/data
+start=$(date +%s)
+stage() { printf '[report %4ds] %s\n' $(( $(date +%s) - start )) "$*"; }
+
+stage "1/5 machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
+{
+  $BIN/polyhit info
+  echo "compiler: $(c++ --version | head -1)"
+  for p in libembree-dev libxsimd-dev libgtest-dev libbenchmark-dev libcgal-dev libgmp-dev; do
+    echo "$p: $(dpkg-query -W -f='${Version}' "$p" 2>/dev/null || echo '?')"
+  done
+  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) logical cores"
+  echo "flags: $(grep -m1 '^flags' /proc/cpuinfo | grep -o 'avx512[a-z]*\|avx2\|sse4_2\|fma' | sort -u | tr '\n' ' ')"
+} > report.tmp/data/machine.txt
+
+for prims in triangles polygons; do
+  rays=$FUZZ_TRI_RAYS; [ $prims = polygons ] && rays=$FUZZ_POLY_RAYS
+  for mode in default robust; do
+    stage "2/5 fuzz: $prims, Embree $mode mode, $rays rays per workload, every test and ISA"
+    # the exit status is recorded in the JSON ("pass"); the report shows it
+    $BIN/polyhit fuzz --prims $prims --rays "$rays" --isa all --embree-mode $mode \
+      --json report.tmp/data/fuzz_${prims}_${mode}.json --repro report.tmp/data/fuzz_${prims}_${mode}.repro \
+      > report.tmp/data/fuzz_${prims}_${mode}.txt || true
+  done
+done
+
+stage "3/5 bench: headline cases (every triangle test and ISA, packets, coherent, K = 1..256; octagons; Embree)"
+$BIN/polyhit-bench --benchmark_min_time=0.1 \
+  --benchmark_filter='^((tri|occ)/[a-z_]+/[a-z0-9_]+/packets/(hit|miss)-heavy/coherent/K:[0-9]+(/threads:1)?|(embree|embree_occ)/[0-9M]+/(default|robust)/(hit|miss)-heavy/coherent/K:[0-9]+|poly/[a-z_]+/[a-z0-9_]+/(hit|miss)-heavy/n:8|embree_poly/[0-9M]+/(default|robust)/(hit|miss)-heavy/n:8)$' \
+  --benchmark_out=report.tmp/data/bench.json --benchmark_out_format=json > report.tmp/data/bench.txt 2>&1
+
+stage "4/5 sweeps: all twelve, $SWEEP_RAYS rays per point, every test and ISA, Embree in both modes"
+$BIN/polyhit sweep --sweep all --rays "$SWEEP_RAYS" --isa all --json report.tmp/data/sweep.json > report.tmp/data/sweep.txt
+
+stage "5/5 charts and REPORT.md"
+/usr/bin/python3 bench/chart.py --bench report.tmp/data/bench.json \
+  --fuzz-triangles report.tmp/data/fuzz_triangles_default.json report.tmp/data/fuzz_triangles_robust.json \
+  --fuzz-polygons report.tmp/data/fuzz_polygons_default.json report.tmp/data/fuzz_polygons_robust.json \
+  --sweep report.tmp/data/sweep.json --out report.tmp > report.tmp/data/charts.txt
+/usr/bin/python3 bench/report.py report.tmp > report.tmp/REPORT.md
+# the finished report replaces the old one only now, whole
+rm -rf report && mv report.tmp report
+stage "done: $(pwd)/report/REPORT.md"

@@ -36,7 +36,7 @@ struct Record {
   std::size_t cracks = 0, double_hits = 0;
   std::string refused;
   double ns_per_test = -1;
-  std::vector<double> angle_error;  // winding_angle: |sum - 2 pi w| per ray, in radians
+  std::vector<double> angle_error;  // winding_angle: |sum - 2 pi round(sum / 2 pi)| per ray, in radians
   bool exactly_concave = false, default_refuses = false, has_flags = false;
 };
 
@@ -55,8 +55,9 @@ void tally(Record& rec, const Results& res, const std::vector<Truth>& truth, con
   if (claimed) rec.claims_counted = true;
 }
 
-// winding_angle's own angle sum (the kernel's code, on the scalar path) at the exact hit
-// point on the aimed polygon's plane, against 2 pi times the exact winding number.
+// winding_angle's own angle sum (the kernel's code, on the scalar path) at the hit point on
+// the aimed polygon's plane (found in double, rounded to float), against the nearest whole
+// number of turns; wrong whole numbers show up as the test's false hits and misses.
 std::vector<double> angle_errors(const fuzz::Case& c, const PolygonSoup& soup, const std::vector<std::uint32_t>& aimed) {
   std::vector<double> out;
   for (std::size_t i = 0; i < c.rays.size(); ++i) {
@@ -76,11 +77,10 @@ std::vector<double> angle_errors(const fuzz::Case& c, const PolygonSoup& soup, c
     };
     const float sum = polygon::WindingAngle::angle_sum<simd::scalar_arch>(
         nn, soup.normal_length(f), p, int(poly.size()), vertex, [](int) { return true; });
-    exact::Polygon ep{std::vector<Vec3>(poly.begin(), poly.end()), n, cen};
-    const exact::RayResult r = exact::trace_polygons({ep}, {o, d, c.rays.tnear[i], c.rays.tfar[i]}, exact::FillRule::nonzero);
-    const int w = r.hits.empty() ? 0 : r.hits[0].winding;
-    // |sum| against 2 pi |w|: the oracle orients w by d, the kernel its sum by n
-    out.push_back(std::abs(std::abs(double(sum)) - 2 * std::numbers::pi * std::abs(w)));
+    // the sum's distance to the nearest multiple of 2 pi: a sum of signed angles around a
+    // closed polygon is exactly 2 pi w for any P off the boundary, so this is its accumulated error
+    const double turns = double(sum) / (2 * std::numbers::pi);
+    out.push_back(std::abs(turns - std::round(turns)) * 2 * std::numbers::pi);
   }
   return out;
 }

@@ -64,6 +64,8 @@ def main():
     print(f"# polyhit vs Embree (default mode, fastest API), rays/s ratios; {ctx.get('date', '')}, "
           f"{ctx.get('num_cpus', '?')} x {ctx.get('mhz_per_cpu', '?')} MHz, best ISA {ctx.get('polyhit_best_isa', '?')}")
     for coh in ("coherent", "incoherent"):
+        if not any(k[1] == coh for k in embree):
+            continue  # this run has no such rays (make report benches coherent rays only)
         header = ["test"] + [f"{wl} K={k}" for wl in ("hit-heavy", "miss-heavy") for k in ("1", "16", "256")]
         lines = []
         for t in tests:

@@ -25,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
 ADVERSARIAL = ("edge", "vertex", "grazing", "far")
 TRI_TESTS = ("barycentric", "halfspace", "moller_trumbore", "watertight")
@@ -158,7 +159,6 @@ def speed_vs_accuracy(bench, fuzz_tri, fuzz_poly, out, title_tail, k=16, n=8):
             ax.set_title(f"{kind}: {wl}")
             ax.grid(True, which="both", alpha=0.3)
             # colour: the test; marker: the ISA (a star: Embree, at its fastest API)
-            from matplotlib.lines import Line2D
             handles = [Line2D([], [], color=COLOURS[t], marker="o", ls="", label=t) for t in tests]
             handles += [Line2D([], [], color="0.3", marker=m, ls="", mfc="none", label=isa) for isa, m in ISA_MARKERS.items()]
             handles += [Line2D([], [], color=COLOURS[f"embree-{m}"], marker="*", ms=10, ls="", label=f"Embree {m}")
@@ -195,7 +195,7 @@ def throughput_vs_k(bench, out, title_tail):
         crossover[wl] = cross
         if cross:
             ax.axvline(cross, color="tab:red", ls="--")
-            ax.text(cross, ax.get_ylim()[0] if False else min(v for v in ys if v), f"  Embree's BVH wins from K = {cross}",
+            ax.text(cross, min(v for v in ys if v), f"  Embree's BVH wins from K = {cross}",
                     color="tab:red", fontsize=8, rotation=90, va="bottom")
         ax.set_xscale("log", base=2)
         ax.set_yscale("log")

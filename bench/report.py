@@ -94,13 +94,13 @@ def main():
     def poly_rate(t):
         return bench.get(f"poly/{t}/{isa}/hit-heavy/n:8")
 
-    def pick(tests, rate, fuzz, accept):
+    def pick(tests, rate, accept):
         ok = [(rate(t), t) for t in tests if rate(t) and accept(t)]
         return max(ok)[1] if ok else None
 
     # texture coordinates: reports barycentrics, and t p99 <= 32 ulps on ordinary rays
-    tri_uv = pick(chart.TRI_TESTS, tri_rate, ft[0], lambda t: (worst_t_p99(ft[0], t, isa) or 1e9) <= 32)
-    poly_uv = pick(("halfspace", "fan_barycentric"), poly_rate, fp[0], lambda t: (worst_t_p99(fp[0], t, isa) or 1e9) <= 32)
+    tri_uv = pick(chart.TRI_TESTS, tri_rate, lambda t: (worst_t_p99(ft[0], t, isa) or 1e9) <= 32)
+    poly_uv = pick(("halfspace", "fan_barycentric"), poly_rate, lambda t: (worst_t_p99(fp[0], t, isa) or 1e9) <= 32)
 
     def describe_uv(t, fuzz, rate):
         if not t:
@@ -115,10 +115,10 @@ def main():
     def false_misses(fuzz, t):
         return sum(r["ours_vs_exact"]["false_miss"] for r in rows_of(fuzz, t, isa, chart.ADVERSARIAL))
     occ = lambda t: tri_rate(t, "occ")  # noqa: E731
-    tri_coll = pick(chart.TRI_TESTS, occ, ft[0], lambda t: false_misses(ft[0], t) == 0)
-    tri_fast = pick(chart.TRI_TESTS, occ, ft[0], lambda t: True)
-    poly_coll = pick(chart.POLY_TESTS, poly_rate, fp[0], lambda t: false_misses(fp[0], t) == 0)
-    poly_fast = pick(chart.POLY_TESTS, poly_rate, fp[0], lambda t: True)
+    tri_coll = pick(chart.TRI_TESTS, occ, lambda t: false_misses(ft[0], t) == 0)
+    tri_fast = pick(chart.TRI_TESTS, occ, lambda t: True)
+    poly_coll = pick(chart.POLY_TESTS, poly_rate, lambda t: false_misses(fp[0], t) == 0)
+    poly_fast = pick(chart.POLY_TESTS, poly_rate, lambda t: True)
 
     def describe_coll(t, fast, rate, fuzz):
         if not t:

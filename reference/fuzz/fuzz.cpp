@@ -62,7 +62,7 @@ class Progress {
 
 struct Row {
   std::string prims, test, isa, workload;
-  std::size_t rays = 0, ours_hits = 0, embree_hits = 0, agree = 0, judged = 0, judged_agree = 0;
+  std::size_t ours_hits = 0, embree_hits = 0, agree = 0, judged = 0, judged_agree = 0;
   std::size_t ours_right = 0, embree_right = 0, both_wrong = 0, boundary = 0;
   Tally ours, embree;  // against the exact oracle
   double uv_abs_max = 0;
@@ -132,10 +132,10 @@ void print_table(const std::vector<Row>& rows) {
       continue;
     }
     const auto ulp = r.ours.ulp_quantiles();
-    const auto pct = [&](std::size_t x) { return r.rays ? 100.0 * double(x) / double(r.rays) : 0.0; };
+    const auto pct = [&](std::size_t x) { return r.ours.rays ? 100.0 * double(x) / double(r.ours.rays) : 0.0; };
     std::printf("%-9s %-16s %-7s %-17s %9zu %7.2f %8.2f %9.4f | %6zu %6zu %6zu %6zu | %6zu %6zu %6zu | %6zu %6zu %6zu | "
                 "%5u %5u %6u %5s %5s %s\n",
-                r.prims.c_str(), r.test.c_str(), r.isa.c_str(), r.workload.c_str(), r.rays, pct(r.ours_hits),
+                r.prims.c_str(), r.test.c_str(), r.isa.c_str(), r.workload.c_str(), r.ours.rays, pct(r.ours_hits),
                 r.embree_compared ? pct(r.embree_hits) : 0.0, r.embree_compared ? 100 * r.agreement() : 0.0,
                 r.ours_right, r.embree_right, r.both_wrong, r.boundary, r.ours.false_hit, r.ours.false_miss,
                 r.ours.wrong_prim, r.embree.false_hit, r.embree.false_miss, r.embree.wrong_prim, ulp[0], ulp[1],
@@ -150,7 +150,7 @@ nlohmann::json to_json(const Row& r) {
     j["skipped"] = r.skipped;
     return j;
   }
-  j["rays"] = r.rays;
+  j["rays"] = r.ours.rays;
   j["ours_hits"] = r.ours_hits;
   j["embree_hits"] = r.embree_compared ? nlohmann::json(r.embree_hits) : nlohmann::json(nullptr);
   j["agree"] = r.embree_compared ? nlohmann::json(r.agree) : nlohmann::json(nullptr);
@@ -251,7 +251,6 @@ int run(const Args& a) {
             claimed = claims(c.mesh, t, rays, isa, threads);
             r.watertight_claimed = true;
           }
-          r.rays += n;
           for (std::size_t i = 0; i < n; ++i) {
             const Truth& tr = truth[i];
             r.cross_isa_mismatch += !ours.same(scalar, i);

@@ -191,24 +191,18 @@ std::vector<Point> shared_edges(bool polygons, std::size_t rays, Rng& rng) {
   return out;
 }
 
-// A jittered 8 x 8 grid of triangle pairs (or 6 x 6 quads) turned off the axes.
-Mesh rotated_grid(bool polygons, Rng& rng) {
-  Mesh m = polygons ? scenes::quad_grid(6, 6, {-0.5f, -0.5f, 0.f}, 0.3f, rng) : scenes::grid(8, 8, {-0.5f, -0.5f, 0.f}, 0.3f, rng);
-  for (Vec3& v : m.positions) v = f3(rotate(d3(v)));
-  return m;
-}
-
-// grazing: rays at interior points of a rotated grid, at an elevation of theta over its
-// plane, theta = 90 degrees down to 10^-6 degrees.
+// grazing: rays at interior points of a jittered 8 x 8 grid of triangle pairs (or 6 x 6
+// quads) turned off the axes, at an elevation of theta over its plane, theta = 90 degrees
+// down to 10^-6 degrees.
 std::vector<Point> grazing(bool polygons, std::size_t rays, Rng& rng) {
   Rng shape(7);
-  const Mesh grid = rotated_grid(polygons, shape);
-  // the grid's unrotated targets, kept 0.05 inside its square
+  const Vec3 lo{-0.5f, -0.5f, 0.f};
+  const Mesh flat = polygons ? scenes::quad_grid(6, 6, lo, 0.3f, shape) : scenes::grid(8, 8, lo, 0.3f, shape);
+  Mesh grid = flat;
+  for (Vec3& v : grid.positions) v = f3(rotate(d3(v)));
+  // targets on the flat grid, kept 0.05 inside its square, rotated with it below
   std::vector<D3> targets;
-  for (const Vec3& t : fuzz::inner(scenes::interior_points(polygons ? scenes::quad_grid(6, 6, {-0.5f, -0.5f, 0.f}, 0.3f, shape = Rng(7))
-                                                                     : scenes::grid(8, 8, {-0.5f, -0.5f, 0.f}, 0.3f, shape = Rng(7)),
-                                                            rays * 2, rng),
-                                   {-0.5f, -0.5f, 0.f}, 0.05f))
+  for (const Vec3& t : fuzz::inner(scenes::interior_points(flat, rays * 2, rng), lo, 0.05f))
     if (targets.size() < rays) targets.push_back(d3(t));
   std::vector<double> az;
   std::vector<int> side;

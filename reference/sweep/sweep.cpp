@@ -40,6 +40,18 @@ struct Record {
   bool exactly_concave = false, default_refuses = false, has_flags = false;
 };
 
+// Nanoseconds per ray-primitive test of `run` (which makes `tests` of them): best of three.
+template <class Run>
+double ns_per_test(std::size_t tests, Run&& run) {
+  double best = 1e30;
+  for (int k = 0; k < 3; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return 1e9 * best / double(tests);
+}
+
 bool has_nan(const Results& r, std::size_t i) { return std::isnan(r.t[i]) || std::isnan(r.u[i]) || std::isnan(r.v[i]); }
 
 // Counts the results of rays [0, n) into the record, against the oracle.
@@ -240,16 +252,8 @@ int run(const Args& a) {
             if (claims) claimed = fuzz::claims(c.mesh, t, rays, isa, threads);
             tally(r, ours, oracle.for_test(t), claims ? &claimed : nullptr);
             r.angle_error.insert(r.angle_error.end(), angles.begin(), angles.end());
-            if (p.timed) {
-              // one thread, best of three, per ray-primitive test
-              double best = 1e30;
-              for (int k = 0; k < 3; ++k) {
-                const auto t0 = std::chrono::steady_clock::now();
-                fuzz::run_test(soup, t, rays, ours, isa, 1);
-                best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-              }
-              r.ns_per_test = 1e9 * best / double(n * c.mesh.faces());
-            }
+            if (p.timed)  // one thread
+              r.ns_per_test = ns_per_test(n * c.mesh.faces(), [&] { fuzz::run_test(soup, t, rays, ours, isa, 1); });
           }
         }
         for (const embree::Mode mode : {embree::Mode::normal, embree::Mode::robust}) {
@@ -271,15 +275,8 @@ int run(const Args& a) {
               embree::Scene(one, shape, mode).occluded(r1, out, embree::Api::sixteen);
             });
           tally(r, emb, oracle.nonzero, claims ? &claimed : nullptr);
-          if (p.timed) {
-            double best = 1e30;
-            for (int k = 0; k < 3; ++k) {
-              const auto t0 = std::chrono::steady_clock::now();
-              scene.intersect(rays, emb.view(0, n), embree::Api::sixteen);
-              best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-            }
-            r.ns_per_test = 1e9 * best / double(n * c.mesh.faces());
-          }
+          if (p.timed)
+            r.ns_per_test = ns_per_test(n * c.mesh.faces(), [&] { scene.intersect(rays, emb.view(0, n), embree::Api::sixteen); });
         }
       }
       // keep polyhit's tests in their order, then Embree

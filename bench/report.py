@@ -187,7 +187,8 @@ def main():
     w("## Sweeps: where the methods fail\n")
     g = sweep["guarantees"]
     w(f"{sweep['rays_per_point']} rays per point, every test on every ISA, Embree in both modes. Documented "
-      f"guarantees: {'all hold' if g['pass'] else 'FAILED: ' + '; '.join(g['failed'])}.\n")
+      f"guarantees: {'all hold' if g['pass'] else 'FAILED: ' + '; '.join(g['failed'])}. Every wrong answer "
+      f"away from the boundary is in `data/sweep.repro` (replay with `polyhit fuzz --replay`).\n")
     for name in sweep["sweeps"]:
         w(f"### {name}\n")
         w(f"![{name}](sweep_{name}.png)\n")

@@ -41,7 +41,8 @@ $BIN/polyhit-bench --benchmark_min_time=0.1 \
   --benchmark_out=report.tmp/data/bench.json --benchmark_out_format=json > report.tmp/data/bench.txt 2>&1
 
 stage "4/5 sweeps: all twelve, $SWEEP_RAYS rays per point, every test and ISA, Embree in both modes"
-$BIN/polyhit sweep --sweep all --rays "$SWEEP_RAYS" --isa all --json report.tmp/data/sweep.json > report.tmp/data/sweep.txt
+$BIN/polyhit sweep --sweep all --rays "$SWEEP_RAYS" --isa all --json report.tmp/data/sweep.json \
+  --repro report.tmp/data/sweep.repro > report.tmp/data/sweep.txt
 
 stage "5/5 charts and REPORT.md"
 /usr/bin/python3 bench/chart.py --bench report.tmp/data/bench.json \

@@ -25,6 +25,8 @@ polyhit_test(fill_rule_test)
 polyhit_test(soup_errors_test)
 polyhit_test(weights_test)
 polyhit_test(threads_test)
+polyhit_test(oracle_margin_test)
+target_link_libraries(oracle_margin_test PRIVATE polyhit_exact)
 target_link_libraries(threads_test PRIVATE polyhit_scenes)
 
 # The CLI: golden files and every error case. The goldens were worked by hand: the rays

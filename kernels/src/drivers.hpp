@@ -251,8 +251,10 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
   return -1;
 }
 
+// flatten: GCC's inliner otherwise stops short of the kernel body, and a call per
+// primitive (lanes passed through memory) costs a third of the throughput.
 template <class Method, bool Cull, bool AnyHit, class Arch>
-void run_ray_packets(const Job& job) {
+[[gnu::flatten]] void run_ray_packets(const Job& job) {
   using L = lanes<Arch>;
   using M = typename L::M;
   constexpr std::size_t W = L::width;
@@ -284,7 +286,10 @@ void run_ray_packets(const Job& job) {
   // takes it only when the packet's valid rays share one bucket.
   for (std::size_t base = 0; base < r.count; base += W) {
     const std::size_t n = r.count - base < W ? r.count - base : W;
-    for (std::size_t j = 0; j < W; ++j) idx[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
+    // the rays' indices, for the paths that write ray by ray (not the full packet's stores)
+    const auto fill_idx = [&] {
+      for (std::size_t j = 0; j < W; ++j) idx[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
+    };
     simd::RayLanes<Arch> lanes_in;
     M valid;
     if (n == W) {
@@ -296,6 +301,7 @@ void run_ray_packets(const Job& job) {
       lanes_in.tfar = simd::load_unaligned_lanes<Arch>(src[7] + base);
       valid = valid_lanes<Arch>(lanes_in);
     } else {
+      fill_idx();
       RayPacket<Arch> packet;
       packet.gather(r, idx, n);
       lanes_in = packet.lanes_();
@@ -304,7 +310,7 @@ void run_ray_packets(const Job& job) {
     int key = 0;
     if constexpr (Method::buckets_rays_by_axis) key = uniform_axis_key<Arch>(lanes_in, valid);
     if (key < 0) {
-      for (std::size_t j = 0; j < n; ++j) pending[pending_count++] = idx[j];
+      for (std::size_t j = 0; j < n; ++j) pending[pending_count++] = static_cast<std::uint32_t>(base + j);
       if (pending_count >= pending_max) flush();
       continue;
     }
@@ -321,6 +327,7 @@ void run_ray_packets(const Job& job) {
         continue;
       }
     }
+    fill_idx();
     scatter<Method, AnyHit, Arch>(job, best, any, idx, n);
   }
   if (pending_count) flush();
@@ -329,7 +336,7 @@ void run_ray_packets(const Job& job) {
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
 
 template <class Method, bool Cull, bool AnyHit, class Arch>
-void run_primitive_lanes(const Job& job) {
+[[gnu::flatten]] void run_primitive_lanes(const Job& job) {
   using L = lanes<Arch>;
   using F = typename L::F;
   using M = typename L::M;

@@ -17,6 +17,8 @@ void add_sweep(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Threads (default: every core)");
   cmd->add_option("--isa", a->isa, "scalar, sse4_2, avx2, avx512, best, or all (the ones this CPU has)");
   cmd->add_option("--json", a->json, "Write one record per sweep point, test and ISA as JSON");
+  cmd->add_option("--repro", a->repro,
+                  "Write a reproducer (for polyhit fuzz --replay) for every ray a test gets wrong away from the boundary");
   cmd->add_flag("--check", a->check, "Exit 1 when a documented stability guarantee fails");
   cmd->callback([a] { std::exit(sweep::run(*a)); });
 }

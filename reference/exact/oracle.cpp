@@ -71,8 +71,18 @@ struct Candidate {
   FT t;
 };
 
-// Distance (double) from the point where the ray meets the face's plane to the face's
-// boundary, over the face's size; inf when the plane is not met in range.
+// How far the ray is from the face's boundary, over the face's size, in the two frames the
+// tests work in; inf when the plane is not met in range.
+// - On the plane: the distance from the point where the ray meets the plane to the
+//   boundary, less the blur of the face's nonplanarity. The oracle decides by the line
+//   against the vertices themselves, the plane tests by the plane point against the
+//   vertices dropped onto the plane; a vertex h off the plane moves between the two by
+//   up to h/cos + 2h (along the ray, then along the dropped axis), cos = |n.d|/(|n||d|).
+//   Vertices rounded to float are ~10^-7 of the size off the plane, which at grazing
+//   incidence is no longer small.
+// - In the ray's view (the sheared tests, and the oracle itself): the distance from the
+//   line to the boundary across the ray, which is the plane distance shrunk by up to cos.
+// A point is clear only when both are large.
 double margin_of(const std::vector<Vec3>& face, const Vec3& normal, const Vec3& c, const Ray& r) {
   const double nd = double(normal.x) * r.d.x + double(normal.y) * r.d.y + double(normal.z) * r.d.z;
   if (nd == 0) return std::numeric_limits<double>::infinity();
@@ -80,18 +90,41 @@ double margin_of(const std::vector<Vec3>& face, const Vec3& normal, const Vec3& 
                     double(normal.z) * (double(c.z) - r.o.z)) / nd;
   if (!(t >= r.tnear && t <= r.tfar)) return std::numeric_limits<double>::infinity();
   const double p[3] = {r.o.x + t * r.d.x, r.o.y + t * r.d.y, r.o.z + t * r.d.z};
-  double best = std::numeric_limits<double>::infinity(), size = 0;
-  for (std::size_t i = 0; i < face.size(); ++i) {
-    const Vec3 &a = face[i], &b = face[(i + 1) % face.size()];
-    const double e[3] = {double(b.x) - a.x, double(b.y) - a.y, double(b.z) - a.z};
-    const double q[3] = {p[0] - a.x, p[1] - a.y, p[2] - a.z};
+  // distance from the point x to the segment a-b
+  const auto to_segment = [](const double (&x)[3], const double (&a)[3], const double (&b)[3]) {
+    const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, q[3] = {x[0] - a[0], x[1] - a[1], x[2] - a[2]};
     const double ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
     const double s = ee > 0 ? std::clamp((q[0] * e[0] + q[1] * e[1] + q[2] * e[2]) / ee, 0.0, 1.0) : 0.0;
     const double d[3] = {q[0] - s * e[0], q[1] - s * e[1], q[2] - s * e[2]};
-    best = std::min(best, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-    size = std::max(size, std::sqrt(ee));
+    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  };
+  // a vertex relative to the origin, with its component along d removed: the ray's view
+  const double d2 = double(r.d.x) * r.d.x + double(r.d.y) * r.d.y + double(r.d.z) * r.d.z;
+  const auto across = [&](const Vec3& v, double (&out)[3]) {
+    const double q[3] = {double(v.x) - r.o.x, double(v.y) - r.o.y, double(v.z) - r.o.z};
+    const double s = (q[0] * r.d.x + q[1] * r.d.y + q[2] * r.d.z) / d2;
+    out[0] = q[0] - s * r.d.x, out[1] = q[1] - s * r.d.y, out[2] = q[2] - s * r.d.z;
+  };
+  const double zero[3] = {0, 0, 0};
+  double best = std::numeric_limits<double>::infinity(), view = best, size = 0;
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const Vec3 &a = face[i], &b = face[(i + 1) % face.size()];
+    const double a3[3] = {a.x, a.y, a.z}, b3[3] = {b.x, b.y, b.z};
+    best = std::min(best, to_segment(p, a3, b3));
+    double av[3], bv[3];
+    across(a, av), across(b, bv);
+    view = std::min(view, to_segment(zero, av, bv));
+    size = std::max(size, std::sqrt((b3[0] - a3[0]) * (b3[0] - a3[0]) + (b3[1] - a3[1]) * (b3[1] - a3[1]) +
+                                    (b3[2] - a3[2]) * (b3[2] - a3[2])));
   }
-  return size > 0 ? best / size : 0.0;
+  const double nn = std::sqrt(double(normal.x) * normal.x + double(normal.y) * normal.y + double(normal.z) * normal.z);
+  const double dd = std::sqrt(double(r.d.x) * r.d.x + double(r.d.y) * r.d.y + double(r.d.z) * r.d.z);
+  double off = 0;  // the farthest vertex from the plane
+  for (const Vec3& v : face)
+    off = std::max(off, std::abs(double(normal.x) * (double(v.x) - c.x) + double(normal.y) * (double(v.y) - c.y) +
+                                 double(normal.z) * (double(v.z) - c.z)) / nn);
+  const double blur = off * (nn * dd / std::abs(nd) + 2);
+  return size > 0 ? std::min(std::max(0.0, best - blur), view) / size : 0.0;
 }
 
 RayResult finish(std::vector<Candidate>& c) {

@@ -51,11 +51,13 @@ struct RayResult {
   // tnear/tfar, or another hit at exactly the same t
   int closest = -1;
   bool closest_is_tie = false;
-  // How clear the case is, in double (not exact): the smallest distance, over every
-  // primitive whose plane the ray meets in range, from that point to the primitive's
-  // boundary over the primitive's size; and the relative gap in t between the first two
-  // hits (inf with fewer than two). Float tests may differ from each other where these are
-  // tiny; the fuzz's agreement threshold applies where both are >= 10^-4.
+  // How clear the case is, in double (not exact): over every primitive whose plane the
+  // ray meets in range, the smaller of two distances to the primitive's boundary, over
+  // its size: from the plane point, less the blur of the primitive's nonplanarity at this
+  // incidence, and from the line across the ray (the sheared tests' view); and the
+  // relative gap in t between the first two hits (inf with fewer than two). Float tests
+  // may differ from each other where these are tiny; the fuzz's agreement threshold and
+  // the sweeps' "away from the boundary" apply where both are >= 10^-4.
   double margin = std::numeric_limits<double>::infinity();
   double t_gap = std::numeric_limits<double>::infinity();
 };

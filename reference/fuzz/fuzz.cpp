@@ -30,11 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 // ---- small helpers ----
 
-std::string hex(float x) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%a", static_cast<double>(x));
-  return b;
-}
 
 // A progress line on a terminal; silent otherwise.
 class Progress {
@@ -85,40 +80,6 @@ struct Row {
 // polyhit's favour counted as agreement (Embree's own cracks must not fail polyhit).
 // Closer to an edge the answer is decided by rounding, and the oracle alone judges it.
 double threshold_for(const std::string&) { return 0.999; }
-
-// ---- reproducers ----
-
-// Every ray polyhit gets wrong on a clear case is written; near-boundary ones (decided
-// by rounding, and there by the thousand on the edge workloads) up to 100 per test and
-// workload. Only the scalar result is written unless an ISA differs from it.
-struct Repro {
-  std::ofstream out;
-  std::size_t written = 0, omitted = 0;
-  std::map<std::string, std::size_t> near_boundary;
-  bool admit(const std::string& key, bool clear) {
-    if (clear) return true;
-    if (near_boundary[key]++ < 100) return true;
-    ++omitted;
-    return false;
-  }
-  void write(const std::string& prims, const std::string& test, const std::string& isa, const std::string& workload,
-             const scenes::RaySet& rays, std::size_t i, const scenes::Mesh& m, const std::vector<std::uint32_t>& faces,
-             const std::string& why) {
-    if (!out) return;
-    out << "polyhit-repro 1\nprims " << prims << "\ntest " << test << "\nisa " << isa << "\nworkload " << workload
-        << "\nwhy " << why << "\nray " << hex(rays.ox[i]) << ' ' << hex(rays.oy[i]) << ' ' << hex(rays.oz[i]) << ' '
-        << hex(rays.dx[i]) << ' ' << hex(rays.dy[i]) << ' ' << hex(rays.dz[i]) << ' ' << hex(rays.tnear[i]) << ' '
-        << hex(rays.tfar[i]) << '\n';
-    for (std::uint32_t f : faces) {
-      const auto poly = m.face(f);
-      out << "prim " << f << ' ' << poly.size();
-      for (const Vec3& p : poly) out << ' ' << hex(p.x) << ' ' << hex(p.y) << ' ' << hex(p.z);
-      out << '\n';
-    }
-    out << '\n';
-    ++written;
-  }
-};
 
 void print_table(const std::vector<Row>& rows) {
   std::printf("%-9s %-16s %-7s %-17s %9s %7s %8s %9s | %6s %6s %6s %6s | %6s %6s %6s | %6s %6s %6s | %5s %5s %6s %5s %5s %s\n",
@@ -193,8 +154,7 @@ int run(const Args& a) {
     workloads = {a.workload};
   }
   const unsigned threads = thread_count(a.threads);
-  Repro repro;
-  if (!a.repro.empty()) repro.out.open(a.repro);
+  Repro repro(a.repro);
 
   std::optional<scenes::Mesh> scene;
   if (!a.scene.empty()) {
@@ -275,11 +235,7 @@ int run(const Args& a) {
             const bool differs = ours.prim[i] != scalar.prim[i] || ours.t[i] != scalar.t[i];
             if ((vo == Verdict::false_hit || vo == Verdict::false_miss || vo == Verdict::wrong_prim) &&
                 (isa == Isa::scalar || differs) && repro.admit(t.name + "/" + wl, tr.clear)) {
-              std::vector<std::uint32_t> faces;
-              if (tr.hit) faces.push_back(tr.prim);
-              if (oh && ours.prim[i] != tr.prim) faces.push_back(ours.prim[i]);
-              repro.write(a.prims, t.name, r.isa, wl, c.rays, i, c.mesh, faces,
-                          std::string(to_string(vo)) + (tr.clear ? "(clear)" : "(near-boundary)"));
+              repro.write(a.prims, t.name, r.isa, wl, c.rays, i, c.mesh, tr, ours.prim[i], vo);
             }
           }
         }

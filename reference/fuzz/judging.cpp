@@ -1,6 +1,7 @@
 #include "judging.hpp"
 
 #include <bit>
+#include <cstdio>
 
 #include "exact/oracle.hpp"
 
@@ -184,6 +185,47 @@ std::array<std::uint32_t, 3> Tally::ulp_quantiles() const {
   std::sort(u.begin(), u.end());
   const auto q = [&](double p) { return u.empty() ? 0u : u[std::min(u.size() - 1, std::size_t(p * u.size()))]; };
   return {q(0.5), q(0.99), u.empty() ? 0u : u.back()};
+}
+
+Repro::Repro(const std::string& path) {
+  if (path.empty()) return;
+  out_.open(path);
+  if (!out_) throw Error(path + ": cannot write the reproducer file");
+}
+
+bool Repro::admit(const std::string& key, bool clear) {
+  if (clear || near_boundary_[key]++ < 100) return true;
+  ++omitted;
+  return false;
+}
+
+namespace {
+std::string hex(float x) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%a", static_cast<double>(x));
+  return b;
+}
+}  // namespace
+
+void Repro::write(const std::string& prims, const std::string& test, const std::string& isa,
+                  const std::string& workload, const scenes::RaySet& rays, std::size_t i, const scenes::Mesh& m,
+                  const Truth& truth, std::uint32_t claimed, Verdict verdict) {
+  if (!out_.is_open()) return;
+  std::vector<std::uint32_t> faces;
+  if (truth.hit) faces.push_back(truth.prim);
+  if (claimed != no_hit && claimed != truth.prim) faces.push_back(claimed);
+  out_ << "polyhit-repro 1\nprims " << prims << "\ntest " << test << "\nisa " << isa << "\nworkload " << workload
+       << "\nwhy " << to_string(verdict) << (truth.clear ? "(clear)" : "(near-boundary)") << "\nray "
+       << hex(rays.ox[i]) << ' ' << hex(rays.oy[i]) << ' ' << hex(rays.oz[i]) << ' ' << hex(rays.dx[i]) << ' '
+       << hex(rays.dy[i]) << ' ' << hex(rays.dz[i]) << ' ' << hex(rays.tnear[i]) << ' ' << hex(rays.tfar[i]) << '\n';
+  for (std::uint32_t f : faces) {
+    const auto poly = m.face(f);
+    out_ << "prim " << f << ' ' << poly.size();
+    for (const Vec3& p : poly) out_ << ' ' << hex(p.x) << ' ' << hex(p.y) << ' ' << hex(p.z);
+    out_ << '\n';
+  }
+  out_ << '\n' << std::flush;
+  ++written;
 }
 
 }  // namespace polyhit::fuzz

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <fstream>
 #include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -112,6 +114,23 @@ struct Tally {
   Verdict add(const Truth& truth, bool hit, std::uint32_t prim, float t);
   std::size_t wrong() const { return false_hit + false_miss + wrong_prim; }
   std::array<std::uint32_t, 3> ulp_quantiles() const;  // median, p99, max
+};
+
+// Reproducers for `polyhit fuzz --replay`: the ray, bit for bit, and the primitives that
+// matter (the true one and the one the test claimed). Every ray a test gets wrong on a
+// clear case is written; near-boundary ones (decided by rounding, and there by the
+// thousand on edge workloads) only up to 100 per key.
+struct Repro {
+  explicit Repro(const std::string& path);  // "" writes nothing
+  bool admit(const std::string& key, bool clear);
+  void write(const std::string& prims, const std::string& test, const std::string& isa, const std::string& workload,
+             const scenes::RaySet& rays, std::size_t i, const scenes::Mesh& m, const Truth& truth,
+             std::uint32_t claimed, Verdict verdict);
+  std::size_t written = 0, omitted = 0;
+
+ private:
+  std::ofstream out_;
+  std::map<std::string, std::size_t> near_boundary_;
 };
 
 }  // namespace polyhit::fuzz

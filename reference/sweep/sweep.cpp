@@ -67,6 +67,19 @@ void tally(Record& rec, const Results& res, const std::vector<Truth>& truth, con
   if (claimed) rec.claims_counted = true;
 }
 
+// A reproducer for every clear wrong answer: on the scalar path, or where an ISA differs from it.
+void write_clear_wrong(fuzz::Repro& repro, bool polygons, const std::string& test, Isa isa, const std::string& where,
+                       const fuzz::Case& c, const std::vector<Truth>& truth, const Results& ours, const Results& scalar) {
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const Verdict v = fuzz::classify(truth[i], ours.hit(i), ours.prim[i]);
+    if (!truth[i].clear || v == Verdict::right || v == Verdict::tie) continue;
+    if (isa != Isa::scalar && ours.same(scalar, i)) continue;
+    if (repro.admit(test + "/" + where, true))
+      repro.write(polygons ? "polygons" : "triangles", test, std::string(to_string(isa)), where, c.rays, i, c.mesh,
+                  truth[i], ours.prim[i], v);
+  }
+}
+
 // winding_angle's own angle sum (the kernel's code, on the scalar path) at the hit point on
 // the aimed polygon's plane (found in double, rounded to float), against the nearest whole
 // number of turns; wrong whole numbers show up as the test's false hits and misses.
@@ -206,6 +219,7 @@ int run(const Args& a) {
   const bool tty = isatty(2);
   const auto start = std::chrono::steady_clock::now();
   std::vector<Record> records;
+  fuzz::Repro repro(a.repro);
   for (const std::string& name : sweeps) {
     const bool polygons = is_polygon_sweep(name);
     const auto tests = fuzz::tests_for(polygons, "all");
@@ -251,6 +265,7 @@ int run(const Args& a) {
             std::vector<int> claimed;
             if (claims) claimed = fuzz::claims(c.mesh, t, rays, isa, threads);
             tally(r, ours, oracle.for_test(t), claims ? &claimed : nullptr);
+            write_clear_wrong(repro, polygons, t.name, isa, name + "/" + p.label, c, oracle.for_test(t), ours, scalar);
             r.angle_error.insert(r.angle_error.end(), angles.begin(), angles.end());
             if (p.timed)  // one thread
               r.ns_per_test = ns_per_test(n * c.mesh.faces(), [&] { fuzz::run_test(soup, t, rays, ours, isa, 1); });
@@ -289,6 +304,7 @@ int run(const Args& a) {
   print(records, std::string(to_string(isas.back())));
   const std::vector<std::string> bad = violations(records);
   for (const std::string& v : bad) std::printf("guarantee failed: %s\n", v.c_str());
+  if (!a.repro.empty()) std::printf("%zu reproducers in %s\n", repro.written, a.repro.c_str());
   std::printf("%zu records over %zu sweeps, %zu rays per point; guarantees: %s\n", records.size(), sweeps.size(), a.rays,
               bad.empty() ? "all hold" : (std::to_string(bad.size()) + " failed").c_str());
   if (!a.json.empty()) {

@@ -15,6 +15,7 @@ struct Args {
   unsigned threads = 0;     // 0: every core
   std::string isa = "all";
   std::string json;
+  std::string repro;        // reproducers of the clear wrong answers ("" writes none)
   bool check = false;       // assert the documented guarantees (exit status 1 if one fails)
 };
 

@@ -15,15 +15,16 @@
 namespace polyhit::polygon {
 
 struct Crossing : simd::PlainRay {
-  enum Head { nx, ny, nz, cx, cy, cz, head_count };
+  enum Head { nx, ny, nz, cx, cy, cz, box, head_count = box + 4 };  // box: projected_box
   enum Slot { lo_x, lo_y, hi_y, ex, ey, slot_count };  // edge i, from vertex i to i+1, relative to c
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = true;
   static constexpr bool reports_fan = false;
 
   static int pack(const Geometry& g, float* head, float* slots) {
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};
-    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    const float h[box] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};
+    for (int f = 0; f < box; ++f) head[f] = h[f];
+    projected_box(g, head + box);
     const std::size_t n = g.vertices.size();
     for (std::size_t i = 0; i <= n; ++i) {
       float ax, ay, bx, by;
@@ -45,12 +46,9 @@ struct Crossing : simd::PlainRay {
     const auto& r = rd.ray;
     F n[3], oc[3];
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
-    const F t = hit.t;
-
-    // project the hit point, relative to c
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    const F px = oc[i] + t * r.d[i];
-    const F py = oc[j] + t * r.d[j];
+    F px, py;
+    project_hit<Arch>(r, oc, hit.t, axis, px, py);
+    if (!clip_to_box<Arch>(valid, prim, box, px, py)) return valid;
 
     M odd = M(false);
     for (int e = 0; e < prim.max_count(); ++e) {

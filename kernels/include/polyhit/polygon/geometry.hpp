@@ -34,4 +34,16 @@ inline Vec3 relative(const Vec3& v, const Geometry& g) {
   return {v.x - g.centre[0], v.y - g.centre[1], v.z - g.centre[2]};
 }
 
+// The bounding box of the projected vertices relative to c: {min x, min y, max x, max y}.
+inline void projected_box(const Geometry& g, float* box) {
+  project(relative(g.vertices[0], g), g.axis, box[0], box[1]);
+  box[2] = box[0], box[3] = box[1];
+  for (const Vec3& v : g.vertices) {
+    float x, y;
+    project(relative(v, g), g.axis, x, y);
+    box[0] = x < box[0] ? x : box[0], box[1] = y < box[1] ? y : box[1];
+    box[2] = x > box[2] ? x : box[2], box[3] = y > box[3] ? y : box[3];
+  }
+}
+
 }  // namespace polyhit::polygon

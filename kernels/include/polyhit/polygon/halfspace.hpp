@@ -17,7 +17,8 @@
 namespace polyhit::polygon {
 
 struct Halfspace : simd::PlainRay {
-  enum Head { nx, ny, nz, cx, cy, cz, v0x, v0y, head_count };  // v0: vertex 0 - c, projected
+  // v0: vertex 0 - c, projected; box: projected_box
+  enum Head { nx, ny, nz, cx, cy, cz, v0x, v0y, box, head_count = box + 4 };
   // vertex i, edge i (V_{i+1} - V_i) and diagonal i (V_i - V_0); edges and diagonals
   // are negated for clockwise polygons (exact), so that inside is E >= 0 either way
   enum Slot { vx, vy, ex, ey, dx, dy, slot_count };
@@ -29,8 +30,9 @@ struct Halfspace : simd::PlainRay {
     const std::size_t n = g.vertices.size();
     float x0, y0;
     project(relative(g.vertices[0], g), g.axis, x0, y0);
-    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2], x0, y0};
-    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    const float h[box] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2], x0, y0};
+    for (int f = 0; f < box; ++f) head[f] = h[f];
+    projected_box(g, head + box);
     const float sign = g.counter_clockwise ? 1.f : -1.f;
     for (std::size_t i = 0; i <= n; ++i) {
       float ax, ay, bx, by;
@@ -55,12 +57,9 @@ struct Halfspace : simd::PlainRay {
     const F zero(0.f);
     F n[3], oc[3];
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
-    const F t = hit.t;
-
-    // project the hit point, relative to c
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    const F px = oc[i] + t * r.d[i];
-    const F py = oc[j] + t * r.d[j];
+    F px, py;
+    project_hit<Arch>(r, oc, hit.t, axis, px, py);
+    if (!clip_to_box<Arch>(valid, prim, box, px, py)) return valid;
     const F qx = px - prim(v0x), qy = py - prim(v0y);
 
     // edge e runs from vertex e to e+1; the fan triangle e-1 is (V_0, V_e, V_{e+1})
@@ -71,6 +70,7 @@ struct Halfspace : simd::PlainRay {
       const M live = prim.live(e);
       const F E = prim.slot(e, ex) * (py - prim.slot(e, vy)) - prim.slot(e, ey) * (px - prim.slot(e, vx));
       inside = inside & ((E >= zero) | !live);
+      if (simd::none(inside)) return inside;  // convex: one edge with P outside settles it
       const F d_next = prim.slot(e + 1, dx) * qy - prim.slot(e + 1, dy) * qx;  // D_{e+1}
       if (e >= 1) {
         // fan triangle e-1 exists while e+1 < n; P is in it when D_{e+1} < 0, or when it is the last

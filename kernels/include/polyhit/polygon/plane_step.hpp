@@ -22,4 +22,25 @@ inline bool plane_step(typename simd::lanes<Arch>::M& valid, const simd::RayLane
   return simd::any(valid);
 }
 
+// The hit point o + t d relative to c, projected by dropping `axis`.
+template <class Arch>
+inline void project_hit(const simd::RayLanes<Arch>& r, const typename simd::lanes<Arch>::F (&oc)[3],
+                        typename simd::lanes<Arch>::F t, int axis, typename simd::lanes<Arch>::F& px,
+                        typename simd::lanes<Arch>::F& py) {
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  px = oc[i] + t * r.d[i];
+  py = oc[j] + t * r.d[j];
+}
+
+// Narrows `valid` to the lanes whose projected P is in the polygon's projected bounding
+// box (head fields box..box+3, from projected_box), and says whether any is left. The
+// box is closed, so a point it drops is outside the polygon exactly: every edge is on one
+// side of it. For coherent rays that miss, this skips the edge loop.
+template <class Arch, class Fetch>
+inline bool clip_to_box(typename simd::lanes<Arch>::M& valid, const Fetch& prim, int box,
+                        typename simd::lanes<Arch>::F px, typename simd::lanes<Arch>::F py) {
+  valid = valid & (px >= prim(box)) & (py >= prim(box + 1)) & (px <= prim(box + 2)) & (py <= prim(box + 3));
+  return simd::any(valid);
+}
+
 }  // namespace polyhit::polygon

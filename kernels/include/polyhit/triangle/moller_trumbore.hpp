@@ -53,9 +53,10 @@ struct MollerTrumbore : simd::PlainRay {
     // perform edge tests, with the signs folded so that inside means U, V >= 0
     const F U = simd::xorsign(prim(e2x) * rx + prim(e2y) * ry + prim(e2z) * rz, den);
     const F V = simd::xorsign(prim(e1x) * rx + prim(e1y) * ry + prim(e1z) * rz, den);
-    // abs_den <= max_float rejects den = inf/NaN, which would make u, v NaN.
-    valid = valid & (U >= F(0.f)) & (V >= F(0.f)) & (U + V <= abs_den) & (abs_den > F(0.f)) &
-            (abs_den <= F(simd::max_float));
+    // abs_den <= max_float rejects den = inf/NaN, which would make u, v NaN. den = 0 needs
+    // no test of its own: it leaves only U = V = 0, and then t = T/0 is NaN or +-inf, which
+    // the depth test rejects (tnear and tfar are clamped to finite values).
+    valid = valid & (U >= F(0.f)) & (V >= F(0.f)) & (U + V <= abs_den) & (abs_den <= F(simd::max_float));
     // d . G > 0 is a front face (d . n < 0 with n = (v1-v0) x (v2-v0) = -G).
     if constexpr (Cull) valid = valid & (den > F(0.f));
 

@@ -88,9 +88,10 @@ struct Watertight {
     const M needs_exact = valid & ((U == zero) | (V == zero) | (W == zero));
     if (simd::any(needs_exact)) resolve_exact<Arch>(needs_exact, x, y, U, V, W, inside);
 
-    // calculate determinant; det > 0 is a front face (see the note in the README)
+    // calculate determinant; det > 0 is a front face (see the note in the README). det = 0
+    // needs no test: t = T/0 is NaN or +-inf, which the depth test rejects.
     const F det = U + V + W;
-    valid = valid & inside & (det != zero) & (simd::abs(det) <= F(simd::max_float));
+    valid = valid & inside & (simd::abs(det) <= F(simd::max_float));
     if constexpr (Cull) valid = valid & (det > zero);
 
     // calculate scaled z-coordinates of the vertices and the hit distance
@@ -106,8 +107,9 @@ struct Watertight {
   }
 
   // Lane by lane: exact signs in double and the tie rule, for the lanes in `which`.
+  // Rare, so kept out of the loop it would otherwise be flattened into.
   template <class Arch>
-  static void resolve_exact(typename simd::lanes<Arch>::M which, const typename simd::lanes<Arch>::F (&x)[3],
+  [[gnu::noinline]] static void resolve_exact(typename simd::lanes<Arch>::M which, const typename simd::lanes<Arch>::F (&x)[3],
                             const typename simd::lanes<Arch>::F (&y)[3], typename simd::lanes<Arch>::F& U,
                             typename simd::lanes<Arch>::F& V, typename simd::lanes<Arch>::F& W,
                             typename simd::lanes<Arch>::M& inside) {

@@ -283,9 +283,15 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
   };
   // The fast path: W consecutive rays straight from the caller's arrays (a tail is
   // copied out first, so nothing past the end is read). A test that buckets rays by axis
-  // takes it only when the packet's valid rays share one bucket.
-  for (std::size_t base = 0; base < r.count; base += W) {
-    const std::size_t n = r.count - base < W ? r.count - base : W;
+  // takes it only when the packet's valid rays share one bucket. The pointers are read
+  // once, here: the stores into the caller's arrays could alias the Job, so the compiler
+  // would otherwise reload them for every packet.
+  const float* const src[8] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z, r.tnear, r.tfar};
+  const std::size_t count = r.count;
+  const HitView h = job.hits;
+  const bool store_packets = h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan);
+  for (std::size_t base = 0; base < count; base += W) {
+    const std::size_t n = count - base < W ? count - base : W;
     // the rays' indices, for the paths that write ray by ray (not the full packet's stores)
     const auto fill_idx = [&] {
       for (std::size_t j = 0; j < W; ++j) idx[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
@@ -293,7 +299,6 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
     simd::RayLanes<Arch> lanes_in;
     M valid;
     if (n == W) {
-      const float* src[8] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z, r.tnear, r.tfar};
       for (int a = 0; a < 3; ++a)
         lanes_in.o[a] = simd::load_unaligned_lanes<Arch>(src[a] + base),
         lanes_in.d[a] = simd::load_unaligned_lanes<Arch>(src[3 + a] + base);
@@ -316,9 +321,8 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
     }
     M any;
     const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, lanes_in, valid, key, any);
-    const HitView& h = job.hits;
     if constexpr (!AnyHit) {
-      if (n == W && h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan)) {
+      if (n == W && store_packets) {
         simd::store_unaligned_lanes<Arch>(h.t + base, best.t);
         simd::store_unaligned_lanes<Arch>(h.u + base, best.U);
         simd::store_unaligned_lanes<Arch>(h.v + base, best.V);

@@ -252,9 +252,22 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
 }
 
 // flatten: GCC's inliner otherwise stops short of the kernel body, and a call per
-// primitive (lanes passed through memory) costs a third of the throughput.
+// primitive (lanes passed through memory) costs a third of the throughput. Not under the
+// sanitizers: there, with debug info, the flattened drivers take minutes each to compile,
+// and speed is not what those builds are for.
+#if defined(__SANITIZE_ADDRESS__)
+#define POLYHIT_FLATTEN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POLYHIT_FLATTEN
+#endif
+#endif
+#ifndef POLYHIT_FLATTEN
+#define POLYHIT_FLATTEN [[gnu::flatten]]
+#endif
+
 template <class Method, bool Cull, bool AnyHit, class Arch>
-[[gnu::flatten]] void run_ray_packets(const Job& job) {
+POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   using L = lanes<Arch>;
   using M = typename L::M;
   constexpr std::size_t W = L::width;
@@ -274,7 +287,7 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
     for_each_packet<Method, W>(r, pending, pending_count, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
       RayPacket<Arch> bucket;
       bucket.gather(r, ids, m);
-      M any;
+      M any(false);
       const Best<Arch> best =
           trace_packet<Method, Cull, AnyHit, Arch>(P, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
       scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
@@ -319,7 +332,7 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
       if (pending_count >= pending_max) flush();
       continue;
     }
-    M any;
+    M any(false);
     const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, lanes_in, valid, key, any);
     if constexpr (!AnyHit) {
       if (n == W && store_packets) {
@@ -340,7 +353,7 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
 
 template <class Method, bool Cull, bool AnyHit, class Arch>
-[[gnu::flatten]] void run_primitive_lanes(const Job& job) {
+POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
   using L = lanes<Arch>;
   using F = typename L::F;
   using M = typename L::M;

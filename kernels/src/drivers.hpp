@@ -297,9 +297,9 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   // The fast path: W consecutive rays straight from the caller's arrays (a tail is
   // copied out first, so nothing past the end is read). A test that buckets rays by axis
   // takes it only when the packet's valid rays share one bucket. The pointers are read
-  // once, here: the stores into the caller's arrays could alias the Job, so the compiler
-  // would otherwise reload them for every packet.
-  const float* const src[8] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z, r.tnear, r.tfar};
+  // once, into a local copy: the stores into the caller's arrays could alias the Job, so
+  // the compiler would otherwise reload them through it for every packet.
+  const RayView rays = r;
   const std::size_t count = r.count;
   const HitView h = job.hits;
   const bool store_packets = h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan);
@@ -312,6 +312,8 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
     simd::RayLanes<Arch> lanes_in;
     M valid;
     if (n == W) {
+      const float* const src[8] = {rays.org_x, rays.org_y, rays.org_z, rays.dir_x,
+                                   rays.dir_y,  rays.dir_z, rays.tnear, rays.tfar};
       for (int a = 0; a < 3; ++a)
         lanes_in.o[a] = simd::load_unaligned_lanes<Arch>(src[a] + base),
         lanes_in.d[a] = simd::load_unaligned_lanes<Arch>(src[3 + a] + base);

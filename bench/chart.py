@@ -27,6 +27,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
+import ratios  # noqa: E402
+
 ADVERSARIAL = ("edge", "vertex", "grazing", "far")
 TRI_TESTS = ("barycentric", "halfspace", "moller_trumbore", "watertight")
 POLY_TESTS = ("winding_angle", "winding", "crossing", "halfspace", "fan_barycentric")
@@ -58,13 +60,12 @@ class Bench:
     """tests/s by benchmark name (single-threaded runs only)."""
 
     def __init__(self, path):
-        data = load(path)
-        self.context = data.get("context", {})
+        self.context, rows = ratios.load(path)  # the fastest repetition of each case
         self.rate = {}
-        for b in data["benchmarks"]:
-            if b.get("run_type") == "aggregate" or "tests_per_s" not in b:
+        for b in rows.values():
+            if "tests_per_s" not in b:
                 continue
-            name = re.sub(r"/threads:1$", "", b["name"])
+            name = re.sub(r"/threads:1$", "", b.get("run_name", b["name"]))
             if "/threads:" in name:
                 continue
             self.rate[name] = b["tests_per_s"]

@@ -8,9 +8,15 @@
 // Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <memory>
+#include <new>
+#include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "embree/embree_scene.hpp"
 #include "polyhit/polyhit.hpp"
@@ -24,10 +30,40 @@ constexpr int ns[] = {3, 4, 8, 16, 64};
 constexpr Workload workloads[] = {Workload::hit_heavy, Workload::miss_heavy, Workload::mixed};
 constexpr Coherence coherences[] = {Coherence::coherent, Coherence::incoherent};
 
+// Arrays that start on a cache line, so that no AVX-512 packet load or store splits one
+// and the figures do not depend on where malloc put the batch. polyhit and Embree get
+// the same arrays.
+template <class T>
+struct Aligned {
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T[], Free> p;
+  explicit Aligned(std::size_t n) : p(static_cast<T*>(std::aligned_alloc(64, (n * sizeof(T) + 63) / 64 * 64))) {
+    if (!p) throw std::bad_alloc();
+    std::fill(p.get(), p.get() + n, T{});
+  }
+  T* data() const { return p.get(); }
+};
+
+struct Rays {
+  std::size_t n;
+  Aligned<float> ox, oy, oz, dx, dy, dz, tnear, tfar;
+  explicit Rays(const scenes::RaySet& r)
+      : n(r.size()), ox(n), oy(n), oz(n), dx(n), dy(n), dz(n), tnear(n), tfar(n) {
+    const std::pair<const std::vector<float>*, const Aligned<float>*> fields[] = {
+        {&r.ox, &ox}, {&r.oy, &oy}, {&r.oz, &oz}, {&r.dx, &dx}, {&r.dy, &dy}, {&r.dz, &dz}, {&r.tnear, &tnear}, {&r.tfar, &tfar}};
+    for (auto [from, to] : fields) std::copy(from->begin(), from->end(), to->data());
+  }
+  RayView view() const {
+    return {ox.data(), oy.data(), oz.data(), dx.data(), dy.data(), dz.data(), tnear.data(), tfar.data(), n};
+  }
+};
+
 // Scenes and rays are built once, outside the timed loops, and shared by every case.
 struct Data {
   scenes::Mesh mesh;
-  scenes::RaySet rays;
+  std::unique_ptr<Rays> rays;
 };
 const Data& data(bool polygons, int size, Workload w, Coherence c) {
   static std::map<std::tuple<bool, int, Workload, Coherence>, std::unique_ptr<Data>> cache;
@@ -35,25 +71,25 @@ const Data& data(bool polygons, int size, Workload w, Coherence c) {
   if (!slot) {
     slot = std::make_unique<Data>();
     slot->mesh = polygons ? polygon_scene(size) : triangle_scene(size);
-    slot->rays = rays(slot->mesh, w, c, 1000u * static_cast<std::uint64_t>(size) + int(w) * 10 + int(c));
+    slot->rays = std::make_unique<Rays>(rays(slot->mesh, w, c, 1000u * static_cast<std::uint64_t>(size) + int(w) * 10 + int(c)));
   }
   return *slot;
 }
 
 struct Hits {
-  std::vector<float> t, u, v;
-  std::vector<std::uint32_t> prim;
-  std::vector<std::uint8_t> any;
-  Hits() : t(batch), u(batch), v(batch), prim(batch), any(batch) {}
+  Aligned<float> t{batch}, u{batch}, v{batch};
+  Aligned<std::uint32_t> prim{batch};
+  Aligned<std::uint8_t> any_hit{batch};
   HitView view() { return {t.data(), u.data(), v.data(), prim.data(), nullptr, batch}; }
+  std::span<std::uint8_t> any() { return {any_hit.data(), batch}; }
   double hit_rate() const {
     std::size_t n = 0;
-    for (auto p : prim) n += p != no_hit;
+    for (std::size_t i = 0; i < batch; ++i) n += prim.data()[i] != no_hit;
     return double(n) / batch;
   }
   double any_rate() const {
     std::size_t n = 0;
-    for (auto a : any) n += a;
+    for (std::size_t i = 0; i < batch; ++i) n += any_hit.data()[i];
     return double(n) / batch;
   }
 };
@@ -67,14 +103,14 @@ void counters(benchmark::State& s, std::size_t prims, double hit_rate, double by
 }
 
 template <class Soup, class Test>
-void run_polyhit(benchmark::State& s, const Soup& soup, const scenes::RaySet& r, Options<Test> o, bool any,
+void run_polyhit(benchmark::State& s, const Soup& soup, const Rays& r, Options<Test> o, bool any,
                  double bytes) {
   Hits h;
   soup.prepare(o.test);
-  if (any) occluded(soup, r.view(), h.any, o);
+  if (any) occluded(soup, r.view(), h.any(), o);
   else intersect(soup, r.view(), h.view(), o);  // warm up: the lazy precompute and the SoA copy
   for (auto _ : s) {
-    if (any) occluded(soup, r.view(), h.any, o);
+    if (any) occluded(soup, r.view(), h.any(), o);
     else intersect(soup, r.view(), h.view(), o);
     benchmark::DoNotOptimize(h.t.data());
     benchmark::ClobberMemory();
@@ -82,11 +118,11 @@ void run_polyhit(benchmark::State& s, const Soup& soup, const scenes::RaySet& r,
   counters(s, soup.size(), any ? h.any_rate() : h.hit_rate(), bytes);
 }
 
-void run_embree(benchmark::State& s, const embree::Scene& scene, const scenes::RaySet& r, std::size_t prims,
+void run_embree(benchmark::State& s, const embree::Scene& scene, const Rays& r, std::size_t prims,
                 embree::Api api, bool any) {
   Hits h;
   for (auto _ : s) {
-    if (any) scene.occluded(r.view(), h.any, api);
+    if (any) scene.occluded(r.view(), h.any(), api);
     else scene.intersect(r.view(), h.view(), api);
     benchmark::DoNotOptimize(h.t.data());
     benchmark::ClobberMemory();
@@ -118,7 +154,7 @@ void register_all() {
                   if (!soup) soup = std::make_unique<TriangleSoup>(d.mesh.positions, d.mesh.indices);
                   TriangleOptions o;
                   o.test = t, o.isa = isa, o.layout = layout;
-                  run_polyhit(s, *soup, d.rays, o, any, double(bytes_per_primitive(t)));
+                  run_polyhit(s, *soup, *d.rays, o, any, double(bytes_per_primitive(t)));
                 });
                 // the headline cases also on two threads, to show scaling
                 if (!any && k == 16 && c == Coherence::coherent && isa == isas.back() && layout == Layout::ray_packets)
@@ -132,7 +168,7 @@ void register_all() {
               benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
                 const Data& d = data(false, k, w, c);
                 const embree::Scene scene(d.mesh, embree::Shape::triangles, mode);
-                run_embree(s, scene, d.rays, d.mesh.faces(), api, any);
+                run_embree(s, scene, *d.rays, d.mesh.faces(), api, any);
               });
             }
         }
@@ -149,7 +185,7 @@ void register_all() {
                                          const PolygonSoup soup(d.mesh.positions, d.mesh.offsets, d.mesh.indices);
                                          PolygonOptions o;
                                          o.test = t, o.isa = isa, o.layout = Layout::ray_packets;
-                                         run_polyhit(s, soup, d.rays, o, false, double(bytes_per_primitive(soup, t)));
+                                         run_polyhit(s, soup, *d.rays, o, false, double(bytes_per_primitive(soup, t)));
                                        });
       for (embree::Api api : {embree::Api::one, embree::Api::sixteen, embree::Api::stream})
         for (embree::Mode mode : modes)
@@ -160,7 +196,7 @@ void register_all() {
             benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
               const Data& d = data(true, n, w, Coherence::incoherent);
               const embree::Scene scene(d.mesh, quads ? embree::Shape::quads : embree::Shape::polygons, mode);
-              run_embree(s, scene, d.rays, d.mesh.faces(), api, false);
+              run_embree(s, scene, *d.rays, d.mesh.faces(), api, false);
             });
           }
     }

@@ -12,13 +12,18 @@ from collections import defaultdict
 
 
 def load(path):
+    """(context, rows by name). With repetitions, the fastest one: the machine is shared,
+    and interleaved repetitions (--benchmark_enable_random_interleaving) see its slow
+    spells at different times, so the best of them is the steadiest figure."""
     with open(path) as f:
         data = json.load(f)
     rows = {}
     for b in data["benchmarks"]:
         if b.get("run_type") == "aggregate":
             continue
-        rows[b["name"]] = b
+        name = b.get("run_name", b["name"])
+        if name not in rows or b.get("rays_per_s", 0) > rows[name].get("rays_per_s", 0):
+            rows[name] = b
     return data.get("context", {}), rows
 
 

@@ -36,7 +36,7 @@ for prims in triangles polygons; do
 done
 
 stage "3/5 bench: headline cases (every triangle test and ISA, packets, coherent, K = 1..256; octagons; Embree)"
-$BIN/polyhit-bench --benchmark_min_time=0.1 \
+$BIN/polyhit-bench --benchmark_min_time=0.05 --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
   --benchmark_filter='^((tri|occ)/[a-z_]+/[a-z0-9_]+/packets/(hit|miss)-heavy/coherent/K:[0-9]+(/threads:1)?|(embree|embree_occ)/[0-9M]+/(default|robust)/(hit|miss)-heavy/coherent/K:[0-9]+|poly/[a-z_]+/[a-z0-9_]+/(hit|miss)-heavy/n:8|embree_poly/[0-9M]+/(default|robust)/(hit|miss)-heavy/n:8)$' \
   --benchmark_out=report.tmp/data/bench.json --benchmark_out_format=json > report.tmp/data/bench.txt 2>&1
 

@@ -300,7 +300,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   // once, into a local copy: the stores into the caller's arrays could alias the Job, so
   // the compiler would otherwise reload them through it for every packet.
   const RayView rays = r;
-  const std::size_t count = r.count;
+  const std::size_t count = rays.count;
   const HitView h = job.hits;
   const bool store_packets = h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan);
   for (std::size_t base = 0; base < count; base += W) {

@@ -90,13 +90,13 @@ double margin_of(const std::vector<Vec3>& face, const Vec3& normal, const Vec3& 
                     double(normal.z) * (double(c.z) - r.o.z)) / nd;
   if (!(t >= r.tnear && t <= r.tfar)) return std::numeric_limits<double>::infinity();
   const double p[3] = {r.o.x + t * r.d.x, r.o.y + t * r.d.y, r.o.z + t * r.d.z};
+  const auto length = [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); };
   // distance from the point x to the segment a-b
-  const auto to_segment = [](const double (&x)[3], const double (&a)[3], const double (&b)[3]) {
+  const auto to_segment = [&](const double (&x)[3], const double (&a)[3], const double (&b)[3]) {
     const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, q[3] = {x[0] - a[0], x[1] - a[1], x[2] - a[2]};
     const double ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
     const double s = ee > 0 ? std::clamp((q[0] * e[0] + q[1] * e[1] + q[2] * e[2]) / ee, 0.0, 1.0) : 0.0;
-    const double d[3] = {q[0] - s * e[0], q[1] - s * e[1], q[2] - s * e[2]};
-    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    return length(q[0] - s * e[0], q[1] - s * e[1], q[2] - s * e[2]);
   };
   // a vertex relative to the origin, with its component along d removed: the ray's view
   const double d2 = double(r.d.x) * r.d.x + double(r.d.y) * r.d.y + double(r.d.z) * r.d.z;
@@ -105,8 +105,9 @@ double margin_of(const std::vector<Vec3>& face, const Vec3& normal, const Vec3& 
     const double s = (q[0] * r.d.x + q[1] * r.d.y + q[2] * r.d.z) / d2;
     out[0] = q[0] - s * r.d.x, out[1] = q[1] - s * r.d.y, out[2] = q[2] - s * r.d.z;
   };
-  const double zero[3] = {0, 0, 0};
+  const double nn = length(normal.x, normal.y, normal.z), zero[3] = {0, 0, 0};
   double best = std::numeric_limits<double>::infinity(), view = best, size = 0;
+  double off = 0;  // the farthest vertex from the plane
   for (std::size_t i = 0; i < face.size(); ++i) {
     const Vec3 &a = face[i], &b = face[(i + 1) % face.size()];
     const double a3[3] = {a.x, a.y, a.z}, b3[3] = {b.x, b.y, b.z};
@@ -114,16 +115,10 @@ double margin_of(const std::vector<Vec3>& face, const Vec3& normal, const Vec3& 
     double av[3], bv[3];
     across(a, av), across(b, bv);
     view = std::min(view, to_segment(zero, av, bv));
-    size = std::max(size, std::sqrt((b3[0] - a3[0]) * (b3[0] - a3[0]) + (b3[1] - a3[1]) * (b3[1] - a3[1]) +
-                                    (b3[2] - a3[2]) * (b3[2] - a3[2])));
+    size = std::max(size, length(b3[0] - a3[0], b3[1] - a3[1], b3[2] - a3[2]));
+    off = std::max(off, std::abs(normal.x * (a3[0] - c.x) + normal.y * (a3[1] - c.y) + normal.z * (a3[2] - c.z)) / nn);
   }
-  const double nn = std::sqrt(double(normal.x) * normal.x + double(normal.y) * normal.y + double(normal.z) * normal.z);
-  const double dd = std::sqrt(double(r.d.x) * r.d.x + double(r.d.y) * r.d.y + double(r.d.z) * r.d.z);
-  double off = 0;  // the farthest vertex from the plane
-  for (const Vec3& v : face)
-    off = std::max(off, std::abs(double(normal.x) * (double(v.x) - c.x) + double(normal.y) * (double(v.y) - c.y) +
-                                 double(normal.z) * (double(v.z) - c.z)) / nn);
-  const double blur = off * (nn * dd / std::abs(nd) + 2);
+  const double blur = off * (nn * std::sqrt(d2) / std::abs(nd) + 2);
   return size > 0 ? std::min(std::max(0.0, best - blur), view) / size : 0.0;
 }
 

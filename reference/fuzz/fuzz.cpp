@@ -30,7 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 // ---- small helpers ----
 
-
 // A progress line on a terminal; silent otherwise.
 class Progress {
  public:

@@ -210,7 +210,7 @@ std::string hex(float x) {
 void Repro::write(const std::string& prims, const std::string& test, const std::string& isa,
                   const std::string& workload, const scenes::RaySet& rays, std::size_t i, const scenes::Mesh& m,
                   const Truth& truth, std::uint32_t claimed, Verdict verdict) {
-  if (!out_.is_open()) return;
+  if (!enabled()) return;
   std::vector<std::uint32_t> faces;
   if (truth.hit) faces.push_back(truth.prim);
   if (claimed != no_hit && claimed != truth.prim) faces.push_back(claimed);

@@ -122,6 +122,7 @@ struct Tally {
 // thousand on edge workloads) only up to 100 per key.
 struct Repro {
   explicit Repro(const std::string& path);  // "" writes nothing
+  bool enabled() const { return out_.is_open(); }
   bool admit(const std::string& key, bool clear);
   void write(const std::string& prims, const std::string& test, const std::string& isa, const std::string& workload,
              const scenes::RaySet& rays, std::size_t i, const scenes::Mesh& m, const Truth& truth,

@@ -70,13 +70,13 @@ void tally(Record& rec, const Results& res, const std::vector<Truth>& truth, con
 // A reproducer for every clear wrong answer: on the scalar path, or where an ISA differs from it.
 void write_clear_wrong(fuzz::Repro& repro, bool polygons, const std::string& test, Isa isa, const std::string& where,
                        const fuzz::Case& c, const std::vector<Truth>& truth, const Results& ours, const Results& scalar) {
+  if (!repro.enabled()) return;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const Verdict v = fuzz::classify(truth[i], ours.hit(i), ours.prim[i]);
     if (!truth[i].clear || v == Verdict::right || v == Verdict::tie) continue;
     if (isa != Isa::scalar && ours.same(scalar, i)) continue;
-    if (repro.admit(test + "/" + where, true))
-      repro.write(polygons ? "polygons" : "triangles", test, std::string(to_string(isa)), where, c.rays, i, c.mesh,
-                  truth[i], ours.prim[i], v);
+    repro.write(polygons ? "polygons" : "triangles", test, std::string(to_string(isa)), where, c.rays, i, c.mesh,
+                truth[i], ours.prim[i], v);
   }
 }
 

@@ -5,6 +5,8 @@
 //   embree/<api>/<mode>/<workload>/<coherence>/K:<k>
 //   embree_poly/<api>/<mode>/<workload>/n:<n>   (fans)    embree_quad/...: 4-gons as quads
 //   occ/... and embree_occ/...: any hit
+//   model/<model>/<test>/<scene>/<workload>/<coherence>   (scene: spot or K:<k>)
+//   embree/<api>/<mode>/<scene>/<workload>/<coherence>    (the same scenes, Embree's triangles)
 // Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
 #include <benchmark/benchmark.h>
 
@@ -132,6 +134,70 @@ void run_embree(benchmark::State& s, const embree::Scene& scene, const Rays& r, 
 
 std::string isa_name(Isa isa) { return std::string(to_string(isa)); }
 
+// The scene-model family: every model on spot and on soups of K = 1 ... 10^6, against
+// Embree's triangles on the same scene and rays. The soup stops at K = 4,096 and blocks
+// at 65,536, where one batch would take seconds.
+constexpr int model_ks[] = {1, 16, 256, 4096, 65536, 1000000};
+constexpr Model models[] = {Model::automatic, Model::soup, Model::blocks, Model::embree};
+
+const Data& model_data(int k, Workload w, Coherence c) {
+  static std::map<std::tuple<int, Workload, Coherence>, std::unique_ptr<Data>> cache;
+  auto& slot = cache[{k, w, c}];
+  if (!slot) {
+    slot = std::make_unique<Data>();
+    slot->mesh = k == 0 ? spot_mesh() : model_scene(k);
+    slot->rays = std::make_unique<Rays>(rays(slot->mesh, w, c, 77u * static_cast<std::uint64_t>(k) + int(w) * 10 + int(c)));
+  }
+  return *slot;
+}
+
+const TriangleSoup& model_soup(int k) {
+  static std::map<int, std::unique_ptr<TriangleSoup>> soups;
+  auto& soup = soups[k];
+  if (!soup) {
+    const Data& d = model_data(k, Workload::hit_heavy, Coherence::coherent);
+    soup = std::make_unique<TriangleSoup>(d.mesh.positions, d.mesh.indices);
+  }
+  return *soup;
+}
+
+void register_models() {
+  const embree::Mode modes[] = {embree::Mode::normal, embree::Mode::robust};
+  std::vector<int> scenes_k{0};  // 0: spot
+  scenes_k.insert(scenes_k.end(), std::begin(model_ks), std::end(model_ks));
+  for (int k : scenes_k)
+    for (Workload w : {Workload::hit_heavy, Workload::miss_heavy})
+      for (Coherence c : coherences) {
+        const std::string scene = k == 0 ? "spot" : "K:" + std::to_string(k);
+        const std::string tail = scene + "/" + to_string(w) + "/" + to_string(c);
+        for (Model model : models) {
+          if ((model == Model::soup && k > 4096) || (model == Model::blocks && k > 65536)) continue;
+          for (TriangleTest t : all_triangle_tests) {
+            if (k != 0 && t != TriangleTest::watertight && t != TriangleTest::moller_trumbore) continue;
+            const std::string name = "model/" + std::string(to_string(model)) + "/" + std::string(to_string(t)) + "/" + tail;
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+              const TriangleSoup& soup = model_soup(k);
+              TriangleOptions o;
+              o.test = t, o.model = model;
+              run_polyhit(s, soup, *model_data(k, w, c).rays, o, false, double(bytes_per_primitive(soup, t, model)));
+            });
+          }
+        }
+        for (embree::Api api : {embree::Api::one, embree::Api::sixteen, embree::Api::stream})
+          for (embree::Mode mode : modes) {
+            const std::string name =
+                std::string("embree/") + embree::to_string(api) + "/" + embree::to_string(mode) + "/" + tail;
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+              const Data& d = model_data(k, w, c);
+              static std::map<std::tuple<int, int>, std::unique_ptr<embree::Scene>> built;
+              auto& scene = built[{k, int(mode)}];
+              if (!scene) scene = std::make_unique<embree::Scene>(d.mesh, embree::Shape::triangles, mode);
+              run_embree(s, *scene, *d.rays, d.mesh.faces(), api, false);
+            });
+          }
+      }
+}
+
 void register_all() {
   const auto isas = supported_isas();
   const embree::Mode modes[] = {embree::Mode::normal, embree::Mode::robust};
@@ -208,6 +274,7 @@ void register_all() {
 int main(int argc, char** argv) {
   polyhit::embree::init_device();
   polyhit::bench::register_all();
+  polyhit::bench::register_models();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("polyhit_best_isa", std::string(polyhit::to_string(polyhit::best_isa())));

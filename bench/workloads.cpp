@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "io/obj.hpp"
+
 namespace polyhit::bench {
 
 const char* to_string(Workload w) {
@@ -19,6 +21,31 @@ const char* to_string(Coherence c) { return c == Coherence::coherent ? "coherent
 scenes::Mesh triangle_scene(int k) {
   scenes::Rng rng(static_cast<std::uint64_t>(k) * 7919u);
   return scenes::random_triangles(static_cast<std::size_t>(k), rng, 0.5f, true);
+}
+
+scenes::Mesh model_scene(int k) {
+  scenes::Rng rng(static_cast<std::uint64_t>(k) * 6151u + 1);
+  scenes::Mesh m = scenes::random_triangles(static_cast<std::size_t>(k), rng, 0.5f, true);
+  const float shrink = std::min(1.f, 2.f / std::cbrt(static_cast<float>(k)));
+  for (std::size_t f = 0; f < m.faces(); ++f) {
+    Vec3* v[3];
+    for (int c = 0; c < 3; ++c) v[c] = &m.positions[m.indices[3 * f + c]];
+    const Vec3 centre{(v[0]->x + v[1]->x + v[2]->x) / 3, (v[0]->y + v[1]->y + v[2]->y) / 3,
+                      (v[0]->z + v[1]->z + v[2]->z) / 3};
+    for (Vec3* p : v)
+      *p = {centre.x + (p->x - centre.x) * shrink, centre.y + (p->y - centre.y) * shrink,
+            centre.z + (p->z - centre.z) * shrink};
+  }
+  return m;
+}
+
+scenes::Mesh spot_mesh() {
+  const io::Obj obj = io::read_obj(POLYHIT_DATA_DIR "/spot.obj");
+  scenes::Mesh m;
+  m.positions = obj.positions;
+  for (std::size_t f = 0; f < obj.faces(); ++f)
+    m.add_face({obj.indices[obj.offsets[f]], obj.indices[obj.offsets[f] + 1], obj.indices[obj.offsets[f] + 2]});
+  return m;
 }
 
 scenes::Mesh polygon_scene(int n) {

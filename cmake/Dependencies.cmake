@@ -6,9 +6,10 @@ find_package(xsimd CONFIG REQUIRED)
 set_property(TARGET xsimd PROPERTY INTERFACE_LINK_LIBRARIES "")
 
 find_package(Threads REQUIRED)
+# The BVH of Model::embree, and the reference the tools compare against.
+find_package(embree 3 CONFIG REQUIRED)
 
 if(POLYHIT_BUILD_TOOLS OR POLYHIT_BUILD_TESTS)
-  find_package(embree 3 CONFIG REQUIRED)
   find_package(CGAL CONFIG REQUIRED)
   find_package(CLI11 CONFIG REQUIRED)
   find_package(nlohmann_json 3 CONFIG REQUIRED)

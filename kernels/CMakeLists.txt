@@ -3,10 +3,12 @@
 add_library(polyhit_kernels STATIC
   src/convexity.cpp
   src/dispatch.cpp
+  src/embree_bvh.cpp
   src/isa.cpp
   src/polygon_soup.cpp
   src/prepared.cpp
   src/query.cpp
+  src/scene_blocks.cpp
   src/tests.cpp
   src/triangle_soup.cpp
   src/weights.cpp)
@@ -16,7 +18,9 @@ target_compile_features(polyhit_kernels PUBLIC cxx_std_20)
 target_include_directories(polyhit_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> PUBLIC Threads::Threads)
+# Embree builds and traverses the BVH of Model::embree; it stays private (no Embree type
+# in a public header), so consumers link it but never include it.
+target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> embree PUBLIC Threads::Threads)
 # Bit-identical results on every ISA: no contraction of a*b+c into an FMA anywhere.
 target_compile_options(polyhit_kernels PRIVATE -ffp-contract=off -Wall -Wextra)
 

@@ -17,6 +17,8 @@ target_link_libraries(isa_identity_test PRIVATE polyhit::kernels polyhit_scenes 
 foreach(isa scalar sse4_2 avx2 avx512)
   add_test(NAME isa_identity_${isa} COMMAND isa_identity_test --gtest_filter=*/${isa})
 endforeach()
+polyhit_test(models_test)
+target_link_libraries(models_test PRIVATE polyhit_scenes)
 polyhit_test(agreement_test)
 target_link_libraries(agreement_test PRIVATE polyhit_scenes)
 polyhit_test(watertight_test)

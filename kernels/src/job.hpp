@@ -8,6 +8,11 @@
 namespace polyhit::detail {
 
 struct Prepared;
+struct Blocks;
+struct EmbreeBvh;
+
+// Which scene model runs the job (Model without `automatic`).
+enum class SceneModel { soup, blocks, embree };
 
 enum class PrimKind { triangles, polygons };
 
@@ -17,7 +22,11 @@ struct Job {
   bool cull;
   bool any_hit;      // occluded() rather than intersect()
   bool prim_lanes;   // Layout::primitive_lanes rather than ray_packets
+  SceneModel model;
   const Prepared* prims;
+  const Blocks* spatial;      // blocks and embree: the Morton-ordered blocks with boxes
+  float extent;               // blocks and embree: the scene's largest |coordinate|
+  const EmbreeBvh* bvh;       // embree
   RayView rays;
   HitView hits;               // intersect()
   std::uint8_t* occluded;     // occluded()

@@ -12,7 +12,7 @@
 #include "polyhit/polygon/winding_angle.hpp"
 #include "convexity.hpp"
 #include "newell.hpp"
-#include "prepared.hpp"
+#include "scene_blocks.hpp"
 
 namespace polyhit {
 
@@ -150,6 +150,10 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     pl.counter_clockwise = component(pl.normal, pl.axis) >= 0.f;
     pl.convex = projected_convex(poly, pl.axis);
     planes_.push_back(pl);
+    detail::Bounds b{{HUGE_VALF, HUGE_VALF, HUGE_VALF}, {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF}};
+    for (const Vec3& v : poly)
+      for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], component(v, a)), b.hi[a] = std::max(b.hi[a], component(v, a));
+    cache_->bounds.push_back(b);
   }
 }
 

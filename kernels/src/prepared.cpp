@@ -5,6 +5,52 @@
 
 namespace polyhit::detail {
 
+Blocks make_blocks(const Prepared& P, const std::vector<std::size_t>& order, const std::vector<std::size_t>& starts) {
+  Blocks out;
+  std::size_t i = 0, next_start = 0;
+  while (i < order.size()) {
+    while (next_start < starts.size() && starts[next_start] <= i) ++next_start;
+    const std::size_t limit = next_start < starts.size() ? starts[next_start] : order.size();
+    // a block takes up to 16 primitives of one key
+    std::size_t end = i;
+    while (end < limit && end - i < static_cast<std::size_t>(block_lanes) &&
+           (!P.uses_key || P.key[order[end]] == P.key[order[i]]))
+      ++end;
+    int max_count = 0;
+    for (std::size_t j = i; j < end; ++j) max_count = std::max(max_count, P.count[order[j]]);
+    Blocks::Block block{P.uses_key ? P.key[order[i]] : 0, max_count, out.head.size(), out.slots.size()};
+    const std::size_t slot_rows = P.slot_floats ? static_cast<std::size_t>(max_count + 1) * P.slot_floats : 0;
+    out.head.resize(out.head.size() + static_cast<std::size_t>(P.head_floats) * block_lanes, 0.f);
+    out.slots.resize(out.slots.size() + slot_rows * block_lanes, 0.f);
+    for (int lane = 0; lane < block_lanes; ++lane) {
+      const bool real = i + lane < end;
+      const std::size_t p = real ? order[i + lane] : 0;
+      out.prim.push_back(real ? static_cast<std::int32_t>(p) : -1);
+      out.count.push_back(real ? P.count[p] : 0);
+      if (!real) continue;
+      for (int f = 0; f < P.head_floats; ++f)
+        out.head[block.head + static_cast<std::size_t>(f) * block_lanes + lane] = P.head[p * P.head_floats + f];
+      // slots past this polygon's own n+1 repeat its last slot; live() masks them anyway
+      for (int s = 0; s <= max_count && P.slot_floats; ++s) {
+        const int src = std::min(s, P.count[p]);
+        for (int f = 0; f < P.slot_floats; ++f)
+          out.slots[block.slots + (static_cast<std::size_t>(s) * P.slot_floats + f) * block_lanes + lane] =
+              P.slots[P.slot_offset[p] + static_cast<std::size_t>(src) * P.slot_floats + f];
+      }
+    }
+    out.blocks.push_back(block);
+    i = end;
+  }
+  return out;
+}
+
+std::size_t Blocks::bytes() const {
+  std::size_t b = blocks.size() * sizeof(Block) + (head.size() + slots.size()) * sizeof(float) +
+                  (prim.size() + count.size()) * sizeof(std::int32_t);
+  for (const auto& row : box) b += row.size() * sizeof(float);
+  return b;
+}
+
 const Blocks& Prepared::blocks() const {
   std::call_once(blocks_once_, [this] {
     std::vector<std::size_t> order(prims);
@@ -12,39 +58,7 @@ const Blocks& Prepared::blocks() const {
     std::stable_sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
       return uses_key && key[a] != key[b] ? key[a] < key[b] : count[a] < count[b];
     });
-    Blocks& out = blocks_;
-    std::size_t i = 0;
-    while (i < order.size()) {
-      // a block takes up to 16 primitives of one key
-      std::size_t end = i;
-      while (end < order.size() && end - i < static_cast<std::size_t>(block_lanes) &&
-             (!uses_key || key[order[end]] == key[order[i]]))
-        ++end;
-      int max_count = 0;
-      for (std::size_t j = i; j < end; ++j) max_count = std::max(max_count, count[order[j]]);
-      Blocks::Block block{uses_key ? key[order[i]] : 0, max_count, out.head.size(), out.slots.size()};
-      const std::size_t slot_rows = slot_floats ? static_cast<std::size_t>(max_count + 1) * slot_floats : 0;
-      out.head.resize(out.head.size() + static_cast<std::size_t>(head_floats) * block_lanes, 0.f);
-      out.slots.resize(out.slots.size() + slot_rows * block_lanes, 0.f);
-      for (int lane = 0; lane < block_lanes; ++lane) {
-        const bool real = i + lane < end;
-        const std::size_t p = real ? order[i + lane] : 0;
-        out.prim.push_back(real ? static_cast<std::int32_t>(p) : -1);
-        out.count.push_back(real ? count[p] : 0);
-        if (!real) continue;
-        for (int f = 0; f < head_floats; ++f)
-          out.head[block.head + static_cast<std::size_t>(f) * block_lanes + lane] = head[p * head_floats + f];
-        // slots past this polygon's own n+1 repeat its last slot; live() masks them anyway
-        for (int s = 0; s <= max_count && slot_floats; ++s) {
-          const int src = std::min(s, count[p]);
-          for (int f = 0; f < slot_floats; ++f)
-            out.slots[block.slots + (static_cast<std::size_t>(s) * slot_floats + f) * block_lanes + lane] =
-                slots[slot_offset[p] + static_cast<std::size_t>(src) * slot_floats + f];
-        }
-      }
-      out.blocks.push_back(block);
-      i = end;
-    }
+    blocks_ = make_blocks(*this, order);
   });
   return blocks_;
 }

@@ -45,7 +45,20 @@ struct Blocks {
   aligned_vector<float> slots;
   aligned_vector<std::int32_t> prim;   // 16 per block
   aligned_vector<std::int32_t> count;  // 16 per block
+
+  // The spatial models only (scene_blocks.hpp): each block's padded box, as six SoA rows
+  // (lo x, y, z, hi x, y, z) padded to a multiple of 16 blocks.
+  aligned_vector<float> box[6];
+
+  std::size_t bytes() const;
 };
+
+struct Prepared;
+
+// Blocks of the primitives in `order`: each block takes up to 16 consecutive primitives
+// of one key (for the tests that group by key), and a new block starts at each position
+// listed in `starts` (ascending).
+Blocks make_blocks(const Prepared& P, const std::vector<std::size_t>& order, const std::vector<std::size_t>& starts = {});
 
 struct Prepared {
   int head_floats = 0;  // fixed fields per primitive
@@ -63,13 +76,6 @@ struct Prepared {
  private:
   mutable std::once_flag blocks_once_;
   mutable Blocks blocks_;
-};
-
-// Per-soup cache of prepared tests, filled once per test.
-struct SoupCache {
-  static constexpr int max_tests = 8;
-  std::once_flag once[max_tests];
-  Prepared prepared[max_tests];
 };
 
 }  // namespace polyhit::detail

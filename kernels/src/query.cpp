@@ -2,9 +2,11 @@
 
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 
 #include "dispatch.hpp"
-#include "prepared.hpp"
+#include "embree_bvh.hpp"
+#include "scene_blocks.hpp"
 
 namespace polyhit {
 
@@ -17,10 +19,45 @@ void check_rays(const RayView& r) {
 }
 
 // Isa::best with no POLYHIT_ISA goes through xsimd::dispatch; anything else is forced.
+// The environment is read once: a leaf call per block must not pay for getenv.
 Isa kernel_isa(Isa requested) {
-  const char* env = std::getenv("POLYHIT_ISA");
-  if (requested == Isa::best && !(env && *env)) return Isa::best;
+  static const bool forced = [] {
+    const char* env = std::getenv("POLYHIT_ISA");
+    return env && *env;
+  }();
+  if (requested == Isa::best && !forced) return Isa::best;
   return resolve_isa(requested);
+}
+
+template <class Soup, class Test>
+const detail::SceneModels::Spatial& spatial_model(const Soup& soup, Test test) {
+  detail::SoupCache& cache = soup.cache();
+  return cache.models.spatial_of(static_cast<int>(test), soup.prepared(test), cache.bounds);
+}
+
+template <class Soup, class Test>
+const detail::SceneModels::Spatial& leaves_model(const Soup& soup, Test test) {
+  detail::SoupCache& cache = soup.cache();
+  return cache.models.leaves_of(static_cast<int>(test), soup.prepared(test), cache.bounds);
+}
+
+template <class Soup, class Test>
+const detail::EmbreeBvh& bvh_model(const Soup& soup, Test test) {
+  return soup.cache().models.bvh_of(static_cast<int>(test), leaves_model(soup, test));
+}
+
+template <class Soup, class Test>
+std::size_t model_bytes(const Soup& soup, Test test, Model model) {
+  model = choose_model(model, soup.size());
+  if (soup.size() == 0) return 0;
+  if (model == Model::soup) {
+    if constexpr (std::is_same_v<Test, TriangleTest>) return bytes_per_primitive(test);
+    else return bytes_per_primitive(soup, test);
+  }
+  const std::size_t bytes = model == Model::embree
+                                ? leaves_model(soup, test).blocks.bytes() + detail::bvh_bytes(bvh_model(soup, test))
+                                : spatial_model(soup, test).blocks.bytes();
+  return (bytes + soup.size() / 2) / soup.size();
 }
 
 template <class Soup, class Test>
@@ -31,8 +68,30 @@ void submit(const Soup& soup, detail::PrimKind kind, const RayView& rays, const 
   const detail::Prepared& prepared = soup.prepared(options.test);  // may throw (non-convex)
   const Layout layout =
       choose_layout(options.layout, rays.count, soup.size(), lane_count(isa == Isa::best ? best_isa() : isa));
-  detail::Job job{kind,   static_cast<int>(options.test), options.cull_backfaces, occ != nullptr,
-                  layout == Layout::primitive_lanes, &prepared, rays, hits ? *hits : HitView{}, occ};
+  const Model model = choose_model(options.model, soup.size());
+  detail::Job job{kind,
+                  static_cast<int>(options.test),
+                  options.cull_backfaces,
+                  occ != nullptr,
+                  layout == Layout::primitive_lanes,
+                  detail::SceneModel::soup,
+                  &prepared,
+                  nullptr,
+                  0.f,
+                  nullptr,
+                  rays,
+                  hits ? *hits : HitView{},
+                  occ};
+  if (model != Model::soup) {
+    const auto& spatial = model == Model::embree ? leaves_model(soup, options.test) : spatial_model(soup, options.test);
+    job.spatial = &spatial.blocks;
+    job.extent = spatial.extent;
+    job.model = detail::SceneModel::blocks;
+    if (model == Model::embree) {
+      job.bvh = &bvh_model(soup, options.test);
+      job.model = detail::SceneModel::embree;
+    }
+  }
   if (rays.count) detail::run(job, isa);
 }
 
@@ -48,6 +107,13 @@ void check_out(const RayView& rays, std::span<std::uint8_t> out) {
 }
 
 }  // namespace
+
+std::size_t bytes_per_primitive(const TriangleSoup& soup, TriangleTest test, Model model) {
+  return model_bytes(soup, test, model);
+}
+std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test, Model model) {
+  return model_bytes(soup, test, model);
+}
 
 void intersect(const TriangleSoup& soup, const RayView& rays, const HitView& hits, const TriangleOptions& options) {
   check_hits(rays, hits);

@@ -1,7 +1,7 @@
 // run_polygons.hpp (internal): the polygon kernels for one architecture.
 #pragma once
 
-#include "drivers.hpp"
+#include "scene_drivers.hpp"
 #include "polyhit/polygon/crossing.hpp"
 #include "polyhit/polygon/fan_barycentric.hpp"
 #include "polyhit/polygon/halfspace.hpp"

@@ -1,7 +1,7 @@
 // run_triangles.hpp (internal): the triangle kernels for one architecture.
 #pragma once
 
-#include "drivers.hpp"
+#include "scene_drivers.hpp"
 #include "polyhit/tests.hpp"
 #include "polyhit/triangle/barycentric.hpp"
 #include "polyhit/triangle/halfspace.hpp"

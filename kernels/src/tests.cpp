@@ -39,6 +39,28 @@ std::optional<PolygonTest> parse_test<PolygonTest>(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view to_string(Model model) {
+  switch (model) {
+    case Model::automatic: return "auto";
+    case Model::soup: return "soup";
+    case Model::blocks: return "blocks";
+    case Model::embree: return "embree";
+  }
+  return "?";
+}
+
+std::optional<Model> parse_model(std::string_view name) {
+  for (Model m : {Model::automatic, Model::soup, Model::blocks, Model::embree})
+    if (to_string(m) == name) return m;
+  return std::nullopt;
+}
+
+Model choose_model(Model requested, std::size_t prim_count) {
+  if (requested != Model::automatic) return requested;
+  if (prim_count <= soup_max_prims) return Model::soup;
+  return prim_count <= blocks_max_prims ? Model::blocks : Model::embree;
+}
+
 Layout choose_layout(Layout requested, std::size_t ray_count, std::size_t prim_count, int lanes) {
   if (requested != Layout::automatic) return requested;
   // Fewer rays than lanes would leave packet lanes empty; with enough primitives to fill

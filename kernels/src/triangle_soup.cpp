@@ -1,5 +1,6 @@
 #include "polyhit/triangle_soup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -7,7 +8,7 @@
 #include "polyhit/triangle/halfspace.hpp"
 #include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
-#include "prepared.hpp"
+#include "scene_blocks.hpp"
 
 namespace polyhit {
 
@@ -64,6 +65,13 @@ TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std:
         throw Error("triangle " + std::to_string(t) + ": vertex index " + std::to_string(index) +
                     " is out of range (the soup has " + std::to_string(positions.size()) + " positions)");
       corners_[t][c] = positions[index];
+    }
+  cache_->bounds.resize(corners_.size());
+  for (std::size_t t = 0; t < corners_.size(); ++t)
+    for (int a = 0; a < 3; ++a) {
+      const float x = component(corners_[t][0], a), y = component(corners_[t][1], a), z = component(corners_[t][2], a);
+      cache_->bounds[t].lo[a] = std::min({x, y, z});
+      cache_->bounds[t].hi[a] = std::max({x, y, z});
     }
 }
 

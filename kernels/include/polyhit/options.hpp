@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <string_view>
 
 #include "polyhit/isa.hpp"
 #include "polyhit/tests.hpp"
@@ -23,16 +25,37 @@ inline constexpr TriangleTest default_test<TriangleTest> = TriangleTest::waterti
 template <>
 inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 
+// How a query finds the primitives a ray may hit. Every model gives bit-identical
+// answers (hit, prim, fan and the bits of t, u, v); they differ only in speed and memory.
+//   soup:      every ray against every primitive (brute force; the layouts above apply).
+//   blocks:    primitives in Morton-ordered blocks of 16 with one padded box each; a ray
+//              tests the boxes in SIMD and runs the kernel only on the blocks it may hit.
+//   embree:    Embree 3 builds and traverses a BVH over the same blocks (user geometry),
+//              and polyhit's kernel runs in its leaves.
+//   automatic: by primitive count, from measured crossovers (see choose_model).
+enum class Model { automatic, soup, blocks, embree };
+
 template <class Test>
 struct Options {
   Test test = default_test<Test>;
   Isa isa = Isa::best;
   bool cull_backfaces = false;  // when on, only front faces (d . n < 0) are hit
-  Layout layout = Layout::automatic;
+  Layout layout = Layout::automatic;  // for Model::soup
+  Model model = Model::automatic;
 };
 
 using TriangleOptions = Options<TriangleTest>;
 using PolygonOptions = Options<PolygonTest>;
+
+std::string_view to_string(Model model);
+std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "blocks", "embree"
+
+// The documented rule behind Model::automatic: soup up to soup_max_prims primitives,
+// blocks up to blocks_max_prims, embree beyond (crossovers measured with polyhit-bench's
+// model/ family; see the README).
+inline constexpr std::size_t soup_max_prims = 32;
+inline constexpr std::size_t blocks_max_prims = 512;
+Model choose_model(Model requested, std::size_t prim_count);
 
 // The documented rule behind Layout::automatic.
 Layout choose_layout(Layout requested, std::size_t ray_count, std::size_t prim_count, int lanes);

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "polyhit/options.hpp"
 #include "polyhit/tests.hpp"
 #include "polyhit/types.hpp"
 
@@ -53,6 +54,7 @@ class PolygonSoup {
 
   void prepare(PolygonTest test) const;
   const detail::Prepared& prepared(PolygonTest test) const;  // internal
+  detail::SoupCache& cache() const { return *cache_; }    // internal
 
  private:
   struct Plane {
@@ -71,5 +73,7 @@ class PolygonSoup {
 
 // Mean bytes that `test` stores per polygon of this soup, for the ray-packet layout.
 std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test);
+// The same per model (see the triangle soup's overload).
+std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test, Model model);
 
 }  // namespace polyhit

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "polyhit/options.hpp"
 #include "polyhit/tests.hpp"
 #include "polyhit/types.hpp"
 
@@ -39,6 +40,7 @@ class TriangleSoup {
   void prepare(TriangleTest test) const;
 
   const detail::Prepared& prepared(TriangleTest test) const;  // internal
+  detail::SoupCache& cache() const { return *cache_; }    // internal
 
  private:
   std::vector<std::array<Vec3, 3>> corners_;
@@ -48,5 +50,11 @@ class TriangleSoup {
 // Bytes that `test` stores per triangle for the ray-packet layout (the SoA copy for
 // primitive lanes holds the same fields, padded to blocks of 16).
 std::size_t bytes_per_primitive(TriangleTest test);
+
+// Mean bytes per triangle that `test` stores in `model` (Model::automatic: the model
+// choose_model picks for this soup): the soup's fields, the blocks' SoA copy with its
+// boxes, and for Model::embree also the BVH's bytes as Embree's memory monitor counts
+// them. Builds the model if it is not built yet.
+std::size_t bytes_per_primitive(const TriangleSoup& soup, TriangleTest test, Model model);
 
 }  // namespace polyhit

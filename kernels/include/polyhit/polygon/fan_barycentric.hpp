@@ -63,8 +63,11 @@ struct FanBarycentric : simd::PlainRay {
       const F area_ca = simd::triple<Arch>(n, c, a);
       const F inv = prim.slot(f + 1, inv_area);
       const F l1 = area_bc * inv, l2 = area_ca * inv, l3 = area_ab * inv;
-      const M here = prim.live(f + 2) & !found & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) &
-                     (l1 + l2 + l3 <= F(2.f));
+      // the sum is 1 in real arithmetic; >= 0.5 rejects a far hit point that absorbed the
+      // vertices (every area rounds to 0), <= 2 rejects inf/NaN (see triangle/barycentric.hpp)
+      const F sum = l1 + l2 + l3;
+      const M here = prim.live(f + 2) & !found & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) & (sum >= F(0.5f)) &
+                     (sum <= F(2.f));
       hit.U = simd::select(here, l2, hit.U);
       hit.V = simd::select(here, l3, hit.V);
       hit.fan = simd::select_int(here, I(f), hit.fan);

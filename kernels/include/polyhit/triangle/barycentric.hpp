@@ -60,8 +60,11 @@ struct Barycentric : simd::PlainRay {
     const F l1 = simd::triple<Arch>(n, b, c) * inv;
     const F l2 = simd::triple<Arch>(n, c, a) * inv;
     const F l3 = simd::triple<Arch>(n, a, b) * inv;
-    // l1 + l2 + l3 = 1 exactly in real arithmetic; the bound only rejects inf/NaN from overflow
-    valid = valid & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) & (l1 + l2 + l3 <= F(2.f));
+    // l1 + l2 + l3 = 1 exactly in real arithmetic. The bounds reject inf/NaN from overflow,
+    // and a hit point so far out on the plane (t ~ 10^6 on a unit triangle) that B - P and
+    // C - P round to -P: then every area is 0, which would pass for "inside".
+    valid = valid & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) & (l1 + l2 + l3 >= F(0.5f)) &
+            (l1 + l2 + l3 <= F(2.f));
 
     hit.t = t;
     hit.U = l2;

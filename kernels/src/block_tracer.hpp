@@ -1,0 +1,116 @@
+// block_tracer.hpp (internal): one ray against blocks of 16 primitives in the lanes, the
+// inner step of Layout::primitive_lanes and of the blocks and embree models. Included only
+// by the per-ISA translation units.
+#pragma once
+
+#include <utility>
+
+#include "drivers.hpp"
+
+namespace polyhit::detail {
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+struct BlockTracer {
+  using L = lanes<Arch>;
+  using F = typename L::F;
+  using M = typename L::M;
+  using I = typename L::I;
+  static constexpr std::size_t W = L::width;
+  using RayData = decltype(Method::prepare(std::declval<const simd::RayLanes<Arch>&>(), 0));
+
+  const Prepared& P;
+  const Blocks& B;
+  RayData rd;
+  Best<Arch> best;
+  bool any = false;             // any hit: found one
+  float best_t = simd::inf;     // closest hit: the smallest t over the lanes
+
+  BlockTracer(const Prepared& P_, const Blocks& B_, const simd::RayLanes<Arch>& ray, int key)
+      : P(P_), B(B_), rd(Method::prepare(ray, key)) {}
+
+  // Tests block b; true when it gave a hit (any hit) or a closer one (closest hit).
+  bool test_block(std::size_t b) {
+    const Blocks::Block& block = B.blocks[b];
+    M improved(false);
+    for (std::size_t sub = 0; sub < static_cast<std::size_t>(block_lanes); sub += W) {
+      const I pid = simd::load_int_lanes<Arch>(B.prim.data() + b * block_lanes + sub);
+      const I counts = simd::load_int_lanes<Arch>(B.count.data() + b * block_lanes + sub);
+      const M real = LanePrims<Arch>::int_less(I(-1), pid);
+      if (simd::none(real)) break;  // the rest of the block is padding
+      // triangles have no slots: no pointer arithmetic on the empty array's null data()
+      const float* slots = B.slots.empty() ? nullptr : B.slots.data() + block.slots + sub;
+      const LanePrims<Arch> prim{B.head.data() + block.head + sub, slots, P.slot_floats, block.max_count, counts};
+      simd::Candidate<Arch> c;
+      const M hit = Method::template test<Cull, Arch>(real, rd, prim, block.key, c);
+      if constexpr (AnyHit) {
+        if (simd::any(hit)) return any = true;  // early exit
+      } else {
+        // lanes see primitives out of index order, so a tie in t goes to the lower index explicitly
+        const M closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
+        best.t = simd::select(closer, c.t, best.t);
+        best.U = simd::select(closer, c.U, best.U);
+        best.V = simd::select(closer, c.V, best.V);
+        best.den = simd::select(closer, c.den, best.den);
+        best.prim = simd::select_int(closer, pid, best.prim);
+        if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
+        improved = improved | closer;
+      }
+    }
+    if constexpr (!AnyHit) {
+      if (simd::none(improved)) return false;
+      alignas(64) float t[W];
+      simd::store_lanes<Arch>(t, best.t);
+      for (std::size_t j = 0; j < W; ++j) best_t = t[j] < best_t ? t[j] : best_t;
+      return true;
+    }
+    return false;
+  }
+
+  // Ray i's result: the smallest (t, prim) over the lanes.
+  void write(const Job& job, std::size_t i) const {
+    if constexpr (AnyHit) {
+      job.occluded[i] = any ? 1 : 0;
+    } else {
+      const auto s = best.spill();
+      std::size_t w = W;
+      for (std::size_t j = 0; j < W; ++j)
+        if (s.prim[j] >= 0 && (w == W || s.t[j] < s.t[w] || (s.t[j] == s.t[w] && s.prim[j] < s.prim[w]))) w = j;
+      if (w == W) write_miss(job.hits, i);
+      else
+        write_hit(job.hits, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
+                  Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
+    }
+  }
+};
+
+// Ray i of the job, broadcast to every lane, with the clamped tnear and tfar.
+template <class Arch>
+simd::RayLanes<Arch> broadcast_ray(const RayView& r, std::size_t i) {
+  using F = typename lanes<Arch>::F;
+  simd::RayLanes<Arch> ray;
+  ray.o[0] = F(r.org_x[i]), ray.o[1] = F(r.org_y[i]), ray.o[2] = F(r.org_z[i]);
+  ray.d[0] = F(r.dir_x[i]), ray.d[1] = F(r.dir_y[i]), ray.d[2] = F(r.dir_z[i]);
+  ray.tnear = F(clamp_tnear(r.tnear[i]));
+  ray.tfar = F(clamp_tfar(r.tfar[i]));
+  return ray;
+}
+
+// ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
+  const Prepared& P = *job.prims;
+  const Blocks& B = P.blocks();
+  const auto on_invalid = [&](std::size_t i) {
+    if constexpr (AnyHit) job.occluded[i] = 0;
+    else write_miss(job.hits, i);
+  };
+  // one ray at a time: a "packet" of width 1, broadcast
+  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
+    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, idx[0]), key);
+    for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
+    tracer.write(job, idx[0]);
+  });
+}
+
+}  // namespace polyhit::detail

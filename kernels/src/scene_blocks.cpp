@@ -1,0 +1,117 @@
+#include "scene_blocks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+#include "embree_bvh.hpp"
+
+namespace polyhit::detail {
+
+namespace {
+
+// 10 bits of x spread to every third bit.
+std::uint32_t spread_bits(std::uint32_t x) {
+  x &= 0x3ffu;
+  x = (x | (x << 16)) & 0x030000ffu;
+  x = (x | (x << 8)) & 0x0300f00fu;
+  x = (x | (x << 4)) & 0x030c30c3u;
+  x = (x | (x << 2)) & 0x09249249u;
+  return x;
+}
+
+std::vector<std::size_t> morton_order(const std::vector<Bounds>& bounds) {
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Bounds& b : bounds)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], double(b.lo[a])), hi[a] = std::max(hi[a], double(b.hi[a]));
+  std::vector<std::uint32_t> code(bounds.size());
+  for (std::size_t p = 0; p < bounds.size(); ++p) {
+    std::uint32_t c = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double centre = 0.5 * (double(bounds[p].lo[a]) + double(bounds[p].hi[a]));
+      const double span = hi[a] - lo[a];
+      const double unit = span > 0 ? (centre - lo[a]) / span : 0.0;
+      c |= spread_bits(static_cast<std::uint32_t>(std::clamp(unit * 1024.0, 0.0, 1023.0))) << a;
+    }
+    code[p] = c;
+  }
+  std::vector<std::size_t> order(bounds.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
+  return order;
+}
+
+}  // namespace
+
+Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent) {
+  // groups of primitives: runs of 16 in Morton order, or Embree's SAH leaves
+  std::vector<std::vector<std::size_t>> groups;
+  if (grouping == Grouping::sah) {
+    groups = sah_leaves(bounds);
+  } else {
+    const std::vector<std::size_t> morton = morton_order(bounds);
+    for (std::size_t i = 0; i < morton.size(); i += block_lanes)
+      groups.emplace_back(morton.begin() + i, morton.begin() + std::min(morton.size(), i + block_lanes));
+  }
+  // one open block per key, emitted when full or when its group ends (SAH: the leaf's
+  // primitives stay together); Morton runs of other keys carry on into the next group
+  std::vector<std::size_t> order, starts;
+  order.reserve(bounds.size());
+  std::vector<std::vector<std::size_t>> open(256);
+  const auto emit = [&](std::vector<std::size_t>& run) {
+    if (run.empty()) return;
+    starts.push_back(order.size());
+    order.insert(order.end(), run.begin(), run.end());
+    run.clear();
+  };
+  for (const auto& group : groups) {
+    for (std::size_t p : group) {
+      auto& run = open[P.uses_key ? static_cast<std::uint8_t>(P.key[p]) : 0];
+      run.push_back(p);
+      if (run.size() == static_cast<std::size_t>(block_lanes)) emit(run);
+    }
+    if (grouping == Grouping::sah)
+      for (auto& run : open) emit(run);
+  }
+  for (auto& run : open) emit(run);
+
+  Blocks out = make_blocks(P, order, starts);
+  const std::size_t n = out.blocks.size();
+  const std::size_t rows = (n + block_lanes - 1) / block_lanes * block_lanes;
+  for (auto& row : out.box) row.assign(rows, 0.f);
+  extent = 0.f;
+  for (std::size_t b = 0; b < n; ++b) {
+    float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
+    for (int lane = 0; lane < block_lanes; ++lane) {
+      const std::int32_t p = out.prim[b * block_lanes + lane];
+      if (p < 0) continue;
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], bounds[p].lo[a]), hi[a] = std::max(hi[a], bounds[p].hi[a]);
+    }
+    float size = 0.f;
+    for (int a = 0; a < 3; ++a) size = std::max({size, std::fabs(lo[a]), std::fabs(hi[a])});
+    extent = std::max(extent, size);
+    const float pad = size * box_pad + 0x1p-100f;
+    for (int a = 0; a < 3; ++a) out.box[a][b] = lo[a] - pad, out.box[3 + a][b] = hi[a] + pad;
+  }
+  return out;
+}
+
+const SceneModels::Spatial& SceneModels::spatial_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds) {
+  std::call_once(spatial_once[slot],
+                 [&] { spatial[slot].blocks = spatial_blocks(P, bounds, Grouping::morton, spatial[slot].extent); });
+  return spatial[slot];
+}
+
+const SceneModels::Spatial& SceneModels::leaves_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds) {
+  std::call_once(leaves_once[slot],
+                 [&] { leaves[slot].blocks = spatial_blocks(P, bounds, Grouping::sah, leaves[slot].extent); });
+  return leaves[slot];
+}
+
+const EmbreeBvh& SceneModels::bvh_of(int slot, const Spatial& S) {
+  std::call_once(bvh_once[slot], [&] { bvh[slot] = build_bvh(S.blocks, S.extent); });
+  return *bvh[slot];
+}
+
+}  // namespace polyhit::detail

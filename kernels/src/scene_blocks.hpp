@@ -1,0 +1,66 @@
+// scene_blocks.hpp (internal): the data of Model::blocks and Model::embree, built once per
+// soup and test: Morton-ordered blocks of 16 primitives, each with one padded box.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "prepared.hpp"
+
+namespace polyhit::detail {
+
+// A primitive's axis-aligned bounds, exact (the min and max of its float vertices).
+struct Bounds {
+  float lo[3], hi[3];
+};
+
+// Boxes are padded by this fraction of their largest |coordinate| (64 float ulps, which
+// covers the rounding of every test's inside decision away from the exact primitive),
+// and the slab test pads each ray the same way by its origin's largest |coordinate|.
+inline constexpr float box_pad = 0x1p-18f;
+
+// Blocks of spatially coherent primitives, with their padded boxes; `extent` receives
+// the scene's largest |coordinate|.
+//   Morton (Model::blocks): primitives sorted by the Morton code of their bounds' centres
+//   (10 bits per axis over the scene's box), cut into runs of 16.
+//   SAH (Model::embree): each leaf of Embree's SAH builder (sah_leaves) is a block.
+// The tests that group primitives by key fill one open block per key, in that order,
+// so blocks stay full and coherent.
+enum class Grouping { morton, sah };
+Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent);
+
+struct EmbreeBvh;
+struct BvhDeleter {
+  void operator()(EmbreeBvh* bvh) const;
+};
+
+// A soup's models, per test slot: built on first use (thread-safe), then read-only.
+struct SceneModels {
+  static constexpr int max_tests = 8;
+  struct Spatial {
+    Blocks blocks;
+    float extent = 0.f;  // the scene's largest |coordinate|
+  };
+  std::once_flag spatial_once[max_tests], leaves_once[max_tests], bvh_once[max_tests];
+  Spatial spatial[max_tests];  // Model::blocks (Morton)
+  Spatial leaves[max_tests];   // Model::embree (SAH leaves)
+  std::unique_ptr<EmbreeBvh, BvhDeleter> bvh[max_tests];
+
+  const Spatial& spatial_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds);
+  const Spatial& leaves_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds);
+  const EmbreeBvh& bvh_of(int slot, const Spatial& leaves);
+};
+
+// Per-soup cache: the prepared tests, filled once per test, the primitives' bounds
+// (computed with the soup) and the scene models built over them.
+struct SoupCache {
+  static constexpr int max_tests = SceneModels::max_tests;
+  std::once_flag once[max_tests];
+  Prepared prepared[max_tests];
+  std::vector<Bounds> bounds;
+  SceneModels models;
+};
+
+}  // namespace polyhit::detail

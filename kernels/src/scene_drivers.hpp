@@ -1,0 +1,193 @@
+// scene_drivers.hpp (internal): the blocks and embree models, and the switch that picks a
+// model's driver. Included only by the per-ISA translation units.
+//
+// Both models run the same BlockTracer the soup's primitive lanes run, on the same
+// per-primitive data, so each hit's t, u and v have the same bits as in the soup; ties
+// in t go to the lower index whatever order the blocks come in. What the models add is
+// culling, and it must never cull a block holding a primitive the kernel would hit:
+//  - Space: boxes are padded (scene_blocks.hpp), the ray by its origin's magnitude too,
+//    and the slab test widens every t it computes by 2^-20 relatively, which exceeds
+//    its rounding (one subtraction and one multiplication: 2 ulps); a zero direction
+//    component tests the origin against the slab exactly, and a component below 2^-100
+//    (whose reciprocal could overflow) leaves that slab out.
+//  - Depth: the segment searched is [tnear - m, tfar' + m], where tfar' is the closest
+//    hit so far and m = 2^-10 |t| + 2^-16 (|o| + R) / |d| (R the scene's largest
+//    |coordinate|): room for each kernel's error in t between its own t and the t at
+//    which the ray meets the block's box.
+#pragma once
+
+#include "block_tracer.hpp"
+#include "embree_bvh.hpp"
+
+namespace polyhit::detail {
+
+// (non-template helpers have internal linkage: see simd/lanes.hpp)
+namespace {
+inline float max_abs3(float a, float b, float c) {
+  const float x = simd::abs(a), y = simd::abs(b), z = simd::abs(c);
+  return x > y ? (x > z ? x : z) : (y > z ? y : z);
+}
+
+// The depth margins of one ray (see above).
+struct DepthMargin {
+  float scale;  // 2^-16 (|o| + R) / |d|, in units of t
+  DepthMargin(const RayView& r, std::size_t i, float extent)
+      : scale(0x1p-16f * (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) + extent) /
+              max_abs3(r.dir_x[i], r.dir_y[i], r.dir_z[i])) {}
+  float below(float t) const { return t - 0x1p-10f * simd::abs(t) - scale; }
+  float above(float t) const { return t + 0x1p-10f * simd::abs(t) + scale; }
+};
+}  // namespace
+
+// One ray against W block boxes at once (the blocks model's flat list).
+template <class Arch>
+struct RayBoxes {
+  using F = typename lanes<Arch>::F;
+  using M = typename lanes<Arch>::M;
+  F o[3], inv[3], pad;
+  bool exact_zero[3], skip[3];
+
+  RayBoxes(const RayView& r, std::size_t i) {
+    const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
+    const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
+    pad = F(max_abs3(org[0], org[1], org[2]) * box_pad);
+    for (int a = 0; a < 3; ++a) {
+      o[a] = F(org[a]);
+      exact_zero[a] = dir[a] == 0.f;
+      skip[a] = !exact_zero[a] && simd::abs(dir[a]) < 0x1p-100f;
+      inv[a] = F(exact_zero[a] || skip[a] ? 0.f : 1.f / dir[a]);
+    }
+  }
+
+  static F widen_down(F x) { return x * simd::select(x > F(0.f), F(1.f - 0x1p-20f), F(1.f + 0x1p-20f)); }
+  static F widen_up(F x) { return x * simd::select(x > F(0.f), F(1.f + 0x1p-20f), F(1.f - 0x1p-20f)); }
+
+  // Boxes g .. g+W-1 that the segment [tlo, thi] may meet.
+  M test(const Blocks& B, std::size_t g, float tlo, float thi) const {
+    F tmin(tlo), tmax(thi);
+    M hit = tmin <= tmax;
+    for (int a = 0; a < 3; ++a) {
+      if (skip[a]) continue;
+      const F lo = simd::load_lanes<Arch>(B.box[a].data() + g) - pad;
+      const F hi = simd::load_lanes<Arch>(B.box[3 + a].data() + g) + pad;
+      if (exact_zero[a]) {
+        hit = hit & (lo <= o[a]) & (o[a] <= hi);
+        continue;
+      }
+      const F t0 = (lo - o[a]) * inv[a], t1 = (hi - o[a]) * inv[a];
+      const auto ascending = t0 < t1;
+      const F enter = widen_down(simd::select(ascending, t0, t1)), leave = widen_up(simd::select(ascending, t1, t0));
+      tmin = simd::select(enter > tmin, enter, tmin);
+      tmax = simd::select(leave < tmax, leave, tmax);
+    }
+    return hit & (tmin <= tmax);
+  }
+};
+
+template <class Arch>
+typename lanes<Arch>::M first_lanes(std::size_t n) {
+  alignas(64) static constexpr std::int32_t iota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  using I = typename lanes<Arch>::I;
+  return LanePrims<Arch>::int_less(simd::load_int_lanes<Arch>(iota), I(static_cast<std::int32_t>(n)));
+}
+
+template <class Method, bool Cull, bool AnyHit, class Arch, class PerRay>
+void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
+  const auto on_invalid = [&](std::size_t i) {
+    if constexpr (AnyHit) job.occluded[i] = 0;
+    else write_miss(job.hits, i);
+  };
+  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid,
+                             [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
+}
+
+// ---- Model::blocks: a flat list of block boxes, W at a time ----
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+void trace_box_list(const Job& job, std::size_t i, BlockTracer<Method, Cull, AnyHit, Arch>& tracer) {
+  constexpr std::size_t W = lanes<Arch>::width;
+  const Blocks& S = *job.spatial;
+  const std::size_t n = S.blocks.size();
+  const RayBoxes<Arch> boxes(job.rays, i);
+  const DepthMargin margin(job.rays, i, job.extent);
+  const float tnear = margin.below(clamp_tnear(job.rays.tnear[i]));
+  const float tfar = clamp_tfar(job.rays.tfar[i]);
+  for (std::size_t g = 0; g < n && !tracer.any; g += W) {
+    const float thi = margin.above(tracer.best_t < tfar ? tracer.best_t : tfar);
+    auto m = boxes.test(S, g, tnear, thi);
+    if (g + W > n) m = m & first_lanes<Arch>(n - g);
+    if (simd::none(m)) continue;
+    bool bit[W];
+    simd::store_mask_lanes<Arch>(bit, m);
+    for (std::size_t j = 0; j < W && !tracer.any; ++j)
+      if (bit[j]) tracer.test_block(g + j);
+  }
+}
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+POLYHIT_FLATTEN void run_blocks(const Job& job) {
+  for_each_valid_ray<Method, Cull, AnyHit, Arch>(job, [&](std::size_t i, int key) {
+    BlockTracer<Method, Cull, AnyHit, Arch> tracer(*job.prims, *job.spatial, broadcast_ray<Arch>(job.rays, i), key);
+    trace_box_list(job, i, tracer);
+    tracer.write(job, i);
+  });
+}
+
+// ---- Model::embree: Embree's BVH over the same blocks ----
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+struct EmbreeLeaf {
+  BlockTracer<Method, Cull, AnyHit, Arch>& tracer;
+  DepthMargin margin;
+
+  static void call(void* state, unsigned block, float& tfar, float shift) {
+    auto& self = *static_cast<EmbreeLeaf*>(state);
+    if (!self.tracer.test_block(block)) return;
+    if constexpr (AnyHit) tfar = -simd::inf;  // Embree's signal: occluded, stop
+    else {
+      const float limit = self.margin.above(self.tracer.best_t) - shift;
+      tfar = limit < tfar ? limit : tfar;
+    }
+  }
+};
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+POLYHIT_FLATTEN void run_embree(const Job& job) {
+  const RayView& r = job.rays;
+  const float origin_limit = bvh_origin_limit * job.extent;
+  for_each_valid_ray<Method, Cull, AnyHit, Arch>(job, [&](std::size_t i, int key) {
+    BlockTracer<Method, Cull, AnyHit, Arch> tracer(*job.prims, *job.spatial, broadcast_ray<Arch>(r, i), key);
+    if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit) {
+      trace_box_list(job, i, tracer);  // beyond what the BVH's pad covers (embree_bvh.hpp)
+    } else {
+      EmbreeLeaf<Method, Cull, AnyHit, Arch> leaf{tracer, DepthMargin(r, i, job.extent)};
+      const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
+      const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
+      bvh_trace(*job.bvh, &EmbreeLeaf<Method, Cull, AnyHit, Arch>::call, &leaf, org, dir,
+                leaf.margin.below(clamp_tnear(r.tnear[i])), leaf.margin.above(clamp_tfar(r.tfar[i])), AnyHit);
+    }
+    tracer.write(job, i);
+  });
+}
+
+template <class Method, class Arch>
+void run_method(const Job& job) {
+  const auto pick = [&]<bool Cull, bool AnyHit>() {
+    switch (job.model) {
+      case SceneModel::blocks: return run_blocks<Method, Cull, AnyHit, Arch>(job);
+      case SceneModel::embree: return run_embree<Method, Cull, AnyHit, Arch>(job);
+      case SceneModel::soup:
+        if (job.prim_lanes) return run_primitive_lanes<Method, Cull, AnyHit, Arch>(job);
+        return run_ray_packets<Method, Cull, AnyHit, Arch>(job);
+    }
+  };
+  if (job.cull) {
+    if (job.any_hit) pick.template operator()<true, true>();
+    else pick.template operator()<true, false>();
+  } else {
+    if (job.any_hit) pick.template operator()<false, true>();
+    else pick.template operator()<false, false>();
+  }
+}
+
+}  // namespace polyhit::detail

@@ -1,0 +1,158 @@
+// Every scene model gives the soup's answers bit for bit: hit, prim, fan and the bits of
+// t, u and v, for every test, closest and any hit, with and without culling. The scenes
+// are the ones where culling could go wrong: closed meshes (rays cross shared edges and
+// vertices, and a ray meets several sheets, so depth pruning decides), grids far from the
+// origin, overlapping soups, grazing rays, and rays whose segment ends at or starts
+// behind a surface.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "support/identity.hpp"
+
+namespace polyhit::testing {
+namespace {
+
+scenes::Mesh join(scenes::Mesh a, const scenes::Mesh& b) {
+  const auto base = static_cast<std::uint32_t>(a.positions.size());
+  a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+  for (std::size_t f = 0; f < b.faces(); ++f) {
+    std::vector<std::uint32_t> face;
+    for (std::uint32_t i = b.offsets[f]; i < b.offsets[f + 1]; ++i) face.push_back(base + b.indices[i]);
+    a.add_face(face);
+  }
+  return a;
+}
+
+// Random rays, rays at edges and vertices, invalid rays, and copies of the first ones
+// with short segments and negative tnear.
+scenes::RaySet workload(const scenes::Mesh& m, std::size_t n, std::uint64_t seed) {
+  scenes::Rng rng(seed);
+  scenes::RaySet rays = scenes::random_rays(m, n, rng);
+  rays.append(scenes::rays_at(scenes::edge_points(m, n / 4, rng), rng));
+  rays.append(scenes::rays_at(scenes::vertex_points(m, n / 4, rng), rng));
+  rays.append(scenes::invalid_rays(100, rng));
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  const std::size_t base = rays.size();
+  for (std::size_t i = 0; i < n / 2; ++i)
+    rays.add(rays.origin(i), rays.direction(i), -4.f * unit(rng), 4.f * unit(rng));
+  (void)base;
+  return rays;
+}
+
+// Rays at `grazing` radians to the plane z = offset.z, aimed at points of a grid there.
+scenes::RaySet grazing_rays(const scenes::Mesh& m, float grazing, std::size_t n, std::uint64_t seed) {
+  scenes::Rng rng(seed);
+  const std::vector<Vec3> targets = scenes::interior_points(m, n, rng);
+  std::uniform_real_distribution<float> angle(0.f, 6.2831853f);
+  scenes::RaySet rays;
+  for (const Vec3& p : targets) {
+    const float a = angle(rng);
+    const Vec3 d{std::cos(a) * std::cos(grazing), std::sin(a) * std::cos(grazing), -std::sin(grazing)};
+    rays.add({p.x - 3.f * d.x, p.y - 3.f * d.y, p.z - 3.f * d.z}, d);
+  }
+  return rays;
+}
+
+template <class Soup, class Test>
+void expect_models_match_soup(const Soup& soup, const scenes::RaySet& rays, Test test, Isa isa = Isa::best) {
+  SCOPED_TRACE(std::string(to_string(test)));
+  for (bool cull : {false, true}) {
+    SCOPED_TRACE(cull ? "culling" : "no culling");
+    const Result ref = run(soup, rays, test, isa, cull, Layout::ray_packets, Model::soup);
+    for (Model model : {Model::blocks, Model::embree}) {
+      SCOPED_TRACE(std::string(to_string(model)));
+      EXPECT_EQ(mismatches(ref, run(soup, rays, test, isa, cull, Layout::automatic, model), rays), 0u);
+    }
+  }
+}
+
+TEST(Models, ClosedSphereMatchesTheSoupForEveryTriangleTest) {
+  const scenes::Mesh m = scenes::sphere(3, {0.3f, -0.2f, 0.1f}, 1.f);  // 1,280 triangles
+  const TriangleSoup soup(m.positions, m.indices);
+  const scenes::RaySet rays = workload(m, scaled(40000), 1);
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, NestedSpheresFarFromTheOriginMatchTheSoup) {
+  // two shells, so that a ray meets up to four sheets; at 10^4, where rounding is coarse
+  const scenes::Mesh m = join(scenes::sphere(3, {1e4f, 1e4f, -1e4f}, 2.f), scenes::sphere(2, {1e4f, 1e4f, -1e4f}, 1.f));
+  const TriangleSoup soup(m.positions, m.indices);
+  const scenes::RaySet rays = workload(m, scaled(20000), 2);
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, OverlappingRandomTrianglesMatchTheSoup) {
+  scenes::Rng rng(3);
+  const scenes::Mesh m = scenes::random_triangles(700, rng);
+  const TriangleSoup soup(m.positions, m.indices);
+  const scenes::RaySet rays = workload(m, scaled(20000), 4);
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, GrazingRaysOverAGridMatchTheSoup) {
+  scenes::Rng rng(5);
+  const scenes::Mesh m = scenes::grid(24, 24, {-0.5f, -0.5f, 0.25f}, 0.3f, rng);
+  const TriangleSoup soup(m.positions, m.indices);
+  scenes::RaySet rays;
+  for (float grazing : {1e-2f, 1e-4f, 1e-6f, 1e-8f}) rays.append(grazing_rays(m, grazing, scaled(4000), 6));
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, ScalarAndBestIsaAgreeInEveryModel) {
+  const scenes::Mesh m = scenes::sphere(2, {0.f, 0.f, 0.f}, 1.f);
+  const TriangleSoup soup(m.positions, m.indices);
+  const scenes::RaySet rays = workload(m, scaled(8000), 7);
+  for (Model model : {Model::blocks, Model::embree})
+    for (TriangleTest t : all_triangle_tests) {
+      SCOPED_TRACE(std::string(to_string(model)) + " " + std::string(to_string(t)));
+      const Result scalar = run(soup, rays, t, Isa::scalar, false, Layout::automatic, model);
+      EXPECT_EQ(mismatches(scalar, run(soup, rays, t, Isa::best, false, Layout::automatic, model), rays), 0u);
+    }
+}
+
+TEST(Models, QuadGridAndConvexPolygonsMatchTheSoupForEveryPolygonTest) {
+  scenes::Rng rng(8);
+  const scenes::Mesh m =
+      join(scenes::quad_grid(16, 16, {-0.5f, -0.5f, 0.f}, 0.2f, rng), scenes::random_convex_polygons(200, 3, 9, rng));
+  const PolygonSoup soup(m.positions, m.offsets, m.indices);
+  const scenes::RaySet rays = workload(m, scaled(20000), 9);
+  for (PolygonTest t : all_polygon_tests) expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, ConcaveAndSelfIntersectingPolygonsMatchTheSoup) {
+  scenes::Rng rng(10);
+  const scenes::Mesh m = join(scenes::star_polygons(60, 5, rng), scenes::self_intersecting_polygons(60, 7, rng));
+  const PolygonSoup soup(m.positions, m.offsets, m.indices);
+  const scenes::RaySet rays = workload(m, scaled(20000), 11);
+  for (PolygonTest t : {PolygonTest::winding_angle, PolygonTest::winding, PolygonTest::crossing})
+    expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, EmptySoupMissesInEveryModel) {
+  const TriangleSoup soup(std::vector<Vec3>{}, std::vector<std::uint32_t>{});
+  Rays rays;
+  rays.add({0, 0, -1}, {0, 0, 1});
+  for (Model model : {Model::soup, Model::blocks, Model::embree}) {
+    Hits hits(1);
+    TriangleOptions o;
+    o.model = model;
+    intersect(soup, rays.view(), hits.view(), o);
+    EXPECT_EQ(hits.prim[0], no_hit) << to_string(model);
+  }
+}
+
+TEST(Models, AutomaticPicksByPrimitiveCount) {
+  EXPECT_EQ(choose_model(Model::automatic, 1), Model::soup);
+  EXPECT_EQ(choose_model(Model::automatic, soup_max_prims), Model::soup);
+  EXPECT_EQ(choose_model(Model::automatic, soup_max_prims + 1), Model::blocks);
+  EXPECT_EQ(choose_model(Model::automatic, blocks_max_prims + 1), Model::embree);
+  EXPECT_EQ(choose_model(Model::blocks, 1), Model::blocks);
+  EXPECT_EQ(parse_model("auto"), Model::automatic);
+  EXPECT_EQ(parse_model("embree"), Model::embree);
+  EXPECT_EQ(parse_model("bvh"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace polyhit::testing

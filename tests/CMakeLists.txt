@@ -64,6 +64,11 @@ foreach(test barycentric halfspace moller_trumbore)
   polyhit_cli_case(${test} ARGS ${scene} --test ${test} GOLDEN trace_watertight.csv)
 endforeach()
 polyhit_cli_case(any ARGS ${scene} --test moller_trumbore --query any GOLDEN trace_any.csv)
+foreach(model soup blocks embree)
+  polyhit_cli_case(watertight_model_${model} ARGS ${scene} --test watertight --model ${model} GOLDEN trace_watertight.csv)
+  polyhit_cli_case(any_model_${model} ARGS ${scene} --test moller_trumbore --query any --model ${model} GOLDEN trace_any.csv)
+endforeach()
+polyhit_cli_case(unknown_model ARGS ${scene} --test watertight --model bvh EXPECT_ERROR "--model: bvh not in")
 polyhit_cli_case(culled ARGS ${scene} --test watertight --cull GOLDEN trace_culled.csv)
 polyhit_cli_case(quads_halfspace ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test halfspace
                  GOLDEN trace_quads_halfspace.csv)
@@ -151,3 +156,8 @@ set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=
 add_test(NAME fuzz_obj_scene
          COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/cli/scene.obj --rays 3000 --isa best
                  --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_obj.repro)
+# spot (5,856 triangles) judged in the embree model; soup and blocks must match it bit
+# for bit (the fuzz exits 1 on any model_mismatch)
+add_test(NAME fuzz_spot_embree_model
+         COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/spot.obj --model embree --rays 1500 --isa all
+                 --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spot.repro)

@@ -1,8 +1,15 @@
 # A short fuzz against Embree: its exit status, and the JSON it writes.
-#   -DCLI=... -DPRIMS=... -DRAYS=... -DJSON=... -DREPRO=...
+#   -DCLI=... -DPRIMS=... -DRAYS=... -DJSON=... -DREPRO=... [-DMODEL=...] [-DSCENE=FILE.obj]
 include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
 file(REMOVE ${JSON})
-execute_process(COMMAND ${CLI} fuzz --prims ${PRIMS} --rays ${RAYS} --isa all --json ${JSON} --repro ${REPRO}
+set(extra)
+if(DEFINED MODEL)
+  list(APPEND extra --model ${MODEL})
+endif()
+if(DEFINED SCENE)
+  list(APPEND extra --scene ${SCENE})
+endif()
+execute_process(COMMAND ${CLI} fuzz --prims ${PRIMS} --rays ${RAYS} --isa all --json ${JSON} --repro ${REPRO} ${extra}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "polyhit fuzz exited ${rc}:\n${out}\n${err}")
@@ -24,7 +31,7 @@ foreach(i RANGE ${last})
   if(none STREQUAL "NOTFOUND")
     continue()  # a convex-only test on a non-convex scene
   endif()
-  foreach(field rays ours_hits agree disagree ours_vs_exact embree_vs_exact t_ulps uv_abs_max cross_isa_mismatch)
+  foreach(field rays ours_hits agree disagree ours_vs_exact embree_vs_exact t_ulps uv_abs_max cross_isa_mismatch model_mismatch)
     string(JSON v ERROR_VARIABLE e GET "${row}" ${field})
     if(NOT e STREQUAL "NOTFOUND")
       message(FATAL_ERROR "row ${i} lacks ${field}: ${row}")
@@ -45,6 +52,7 @@ foreach(i RANGE ${last})
     message(FATAL_ERROR "row ${i} judged only ${rays} rays")
   endif()
   expect_zero("${row}" "row ${i}" "rays differ from scalar" cross_isa_mismatch)
+  expect_zero("${row}" "row ${i}" "rays differ between scene models" model_mismatch)
   string(JSON test GET "${row}" test)
   string(JSON workload GET "${row}" workload)
   if((test STREQUAL "watertight" OR (PRIMS STREQUAL "polygons" AND test STREQUAL "winding")) AND

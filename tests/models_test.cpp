@@ -130,6 +130,35 @@ TEST(Models, ConcaveAndSelfIntersectingPolygonsMatchTheSoup) {
     expect_models_match_soup(soup, rays, t);
 }
 
+TEST(Models, RaysFromFarAwayAndFromInsideMatchTheSoup) {
+  // origins beyond 64 times the scene's size take the blocks path in the embree model;
+  // origins inside the sphere start between its sheets
+  const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
+  const TriangleSoup soup(m.positions, m.indices);
+  scenes::Rng rng(12);
+  scenes::RaySet rays;
+  std::normal_distribution<float> g;
+  for (std::size_t i = 0; i < scaled(4000); ++i) {
+    const Vec3 d{g(rng), g(rng), g(rng)};
+    const float far = i % 2 ? 1e3f : 0.2f;
+    rays.add({-far * d.x + 0.01f * g(rng), -far * d.y + 0.01f * g(rng), -far * d.z + 0.01f * g(rng)}, d, i % 3 ? 0.f : -5.f);
+  }
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
+TEST(Models, BytesPerPrimitiveCountEachModel) {
+  const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
+  const TriangleSoup soup(m.positions, m.indices);
+  for (TriangleTest t : all_triangle_tests) {
+    const std::size_t flat = bytes_per_primitive(soup, t, Model::soup);
+    EXPECT_EQ(flat, bytes_per_primitive(t));
+    // the SoA copy holds the same fields plus index, count and box rows
+    EXPECT_GT(bytes_per_primitive(soup, t, Model::blocks), flat) << to_string(t);
+    // ... and Embree's BVH on top
+    EXPECT_GT(bytes_per_primitive(soup, t, Model::embree), flat + 4) << to_string(t);
+  }
+}
+
 TEST(Models, EmptySoupMissesInEveryModel) {
   const TriangleSoup soup(std::vector<Vec3>{}, std::vector<std::uint32_t>{});
   Rays rays;

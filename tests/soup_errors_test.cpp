@@ -101,7 +101,7 @@ TEST(SoupErrors, NamesRoundTripAndUnknownNamesAreRefused) {
 
 TEST(SoupErrors, BytesPerPrimitiveCountWhatEachTestStores) {
   EXPECT_EQ(bytes_per_primitive(TriangleTest::watertight), 36u);       // three vertices
-  EXPECT_EQ(bytes_per_primitive(TriangleTest::moller_trumbore), 48u);  // v0, two edges, the normal
+  EXPECT_EQ(bytes_per_primitive(TriangleTest::moller_trumbore), 52u);  // v0, two edges, the normal, its L1 norm
   EXPECT_EQ(bytes_per_primitive(TriangleTest::barycentric), 52u);      // A, two edges, n, 1/n.n
   EXPECT_EQ(bytes_per_primitive(TriangleTest::halfspace), 65u);        // A, n, 2D vertices and edges, axis
   const PolygonSoup soup = make_polygons({square});

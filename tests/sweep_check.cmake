@@ -49,6 +49,7 @@ foreach(i RANGE ${last})
     continue()
   endif()
   expect_zero("${r}" "${where}" "results differ from scalar" cross_isa_mismatch)
+  expect_zero("${r}" "${where}" "results differ between scene models" model_mismatch)
   if((SWEEP STREQUAL "shared-edges" AND test STREQUAL "watertight") OR
      (SWEEP STREQUAL "poly-shared-edges" AND test STREQUAL "winding"))
     expect_zero("${r}" "${where}" "cracks" cracks)

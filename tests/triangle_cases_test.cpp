@@ -175,5 +175,19 @@ INSTANTIATE_TEST_SUITE_P(EveryTestAndIsa, TriangleCases, ::testing::ValuesIn(all
                            return std::string(to_string(info.param.test)) + "_" + std::string(to_string(info.param.isa));
                          });
 
+// Moller-Trumbore's grazing guard: at an incidence below ~2^-16 rad its U, V and den are
+// rounding noise, so it misses rather than guess; just above, it hits as usual.
+TEST(MollerTrumboreGrazing, MissesBelowTheGuardAndHitsAboveIt) {
+  const TriangleSoup soup = make_triangles(unit_triangle);
+  for (float angle : {1e-6f, 1e-3f}) {
+    Rays rays;
+    // aimed at (0.25, 0.25, 0) from 1 away, at `angle` to the plane
+    const Vec3 d{std::cos(angle), 0.f, -std::sin(angle)};
+    rays.add({0.25f - d.x, 0.25f, -d.z}, d);
+    const Hits h = trace(soup, rays, TriangleTest::moller_trumbore);
+    EXPECT_EQ(h.hit(0), angle > 1e-4f) << "angle " << angle;
+  }
+}
+
 }  // namespace
 }  // namespace polyhit::testing

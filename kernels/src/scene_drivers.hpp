@@ -10,13 +10,20 @@
 //    its rounding (one subtraction and one multiplication: 2 ulps); a zero direction
 //    component tests the origin against the slab exactly, and a component below 2^-100
 //    (whose reciprocal could overflow) leaves that slab out.
-//  - Depth: the segment searched is [tnear - m, tfar' + m], where tfar' is the closest
-//    hit so far and m = 2^-10 |t| + 2^-16 (|o| + R) / |d| (R the scene's largest
-//    |coordinate|): room for each kernel's error in t between its own t and the t at
-//    which the ray meets the block's box.
+//  - Depth, for watertight only: the segment searched is [tnear - m, tfar' + m], where
+//    tfar' is the closest hit so far and m = 2^-10 |t| + 2^-16 (|o| + R) / |d| (R the
+//    scene's largest |coordinate|). Watertight's t is a convex combination of its
+//    vertices' depths along the ray (all three weights have one sign), so it stays
+//    within the block's depth range however grazing the ray. The other tests compute t
+//    as a plane distance, which at grazing incidence (below ~10^-4 degrees) is noise
+//    several times t itself: no margin would cover it, so for them the models cull by
+//    the line alone, and depth decides nothing.
 #pragma once
 
+#include <type_traits>
+
 #include "block_tracer.hpp"
+#include "polyhit/triangle/watertight.hpp"
 #include "embree_bvh.hpp"
 
 namespace polyhit::detail {
@@ -84,6 +91,10 @@ struct RayBoxes {
   }
 };
 
+// The tests whose culling may use depth (see above).
+template <class Method>
+inline constexpr bool prunes_by_depth = std::is_same_v<Method, triangle::Watertight>;
+
 template <class Arch>
 typename lanes<Arch>::M first_lanes(std::size_t n) {
   alignas(64) static constexpr std::int32_t iota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
@@ -110,10 +121,11 @@ void trace_box_list(const Job& job, std::size_t i, BlockTracer<Method, Cull, Any
   const std::size_t n = S.blocks.size();
   const RayBoxes<Arch> boxes(job.rays, i);
   const DepthMargin margin(job.rays, i, job.extent);
-  const float tnear = margin.below(clamp_tnear(job.rays.tnear[i]));
+  constexpr bool depth = prunes_by_depth<Method>;
+  const float tnear = depth ? margin.below(clamp_tnear(job.rays.tnear[i])) : -simd::inf;
   const float tfar = clamp_tfar(job.rays.tfar[i]);
   for (std::size_t g = 0; g < n && !tracer.any; g += W) {
-    const float thi = margin.above(tracer.best_t < tfar ? tracer.best_t : tfar);
+    const float thi = depth ? margin.above(tracer.best_t < tfar ? tracer.best_t : tfar) : simd::inf;
     auto m = boxes.test(S, g, tnear, thi);
     if (g + W > n) m = m & first_lanes<Arch>(n - g);
     if (simd::none(m)) continue;
@@ -144,7 +156,7 @@ struct EmbreeLeaf {
     auto& self = *static_cast<EmbreeLeaf*>(state);
     if (!self.tracer.test_block(block)) return;
     if constexpr (AnyHit) tfar = -simd::inf;  // Embree's signal: occluded, stop
-    else {
+    else if constexpr (prunes_by_depth<Method>) {
       const float limit = self.margin.above(self.tracer.best_t) - shift;
       tfar = limit < tfar ? limit : tfar;
     }
@@ -163,8 +175,10 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
       EmbreeLeaf<Method, Cull, AnyHit, Arch> leaf{tracer, DepthMargin(r, i, job.extent)};
       const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
       const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
+      constexpr bool depth = prunes_by_depth<Method>;
       bvh_trace(*job.bvh, &EmbreeLeaf<Method, Cull, AnyHit, Arch>::call, &leaf, org, dir,
-                leaf.margin.below(clamp_tnear(r.tnear[i])), leaf.margin.above(clamp_tfar(r.tfar[i])), AnyHit);
+                depth ? leaf.margin.below(clamp_tnear(r.tnear[i])) : -simd::inf,
+                depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, AnyHit);
     }
     tracer.write(job, i);
   });

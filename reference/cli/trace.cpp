@@ -1,5 +1,5 @@
 // polyhit trace --scene FILE.obj --rays FILE.csv --test NAME [--query closest|any] [--cull]
-//               [--isa NAME] --out FILE.csv
+//               [--isa NAME] [--model auto|soup|blocks|embree] --out FILE.csv
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,7 +15,7 @@ namespace polyhit::cli {
 namespace {
 
 struct TraceArgs {
-  std::string scene, rays, test, query = "closest", isa = "best", out;
+  std::string scene, rays, test, query = "closest", isa = "best", model = "auto", out;
   bool cull = false;
 };
 
@@ -40,6 +40,7 @@ void run(const Soup& soup, const scenes::RaySet& rays, Test test, const TraceArg
   Options<Test> o;
   o.test = test;
   o.isa = isa;
+  o.model = *parse_model(a.model);  // CLI11 checked the name
   o.cull_backfaces = a.cull;
   OutputFile file(a.out);
   if (a.query == "any") {
@@ -103,6 +104,9 @@ void add_trace(CLI::App& app) {
   cmd->add_option("--query", args->query, "closest (t, u, v) or any (hit only)")
       ->check(CLI::IsMember({"closest", "any"}));
   cmd->add_flag("--cull", args->cull, "Cull back faces");
+  cmd->add_option("--model", args->model,
+                  "Scene model: auto (by primitive count), soup, blocks or embree; every model gives the same answers")
+      ->check(CLI::IsMember({"auto", "soup", "blocks", "embree"}));
   cmd->add_option("--isa", args->isa, "scalar, sse4_2, avx2, avx512 or best");
   cmd->add_option("--out", args->out, "Output CSV: ray,hit,prim,t,u,v (t, u, v as hex floats)")->required();
   cmd->callback([args] { trace(*args); });

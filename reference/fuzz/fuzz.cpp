@@ -60,7 +60,7 @@ struct Row {
   std::size_t ours_right = 0, embree_right = 0, both_wrong = 0, boundary = 0;
   Tally ours, embree;  // against the exact oracle
   double uv_abs_max = 0;
-  std::size_t cross_isa_mismatch = 0, cracks = 0, double_hits = 0;
+  std::size_t cross_isa_mismatch = 0, model_mismatch = 0, cracks = 0, double_hits = 0;
   bool watertight_claimed = false, uv_reported = false, embree_compared = true;
   double threshold = 0;
   std::string skipped;
@@ -68,7 +68,7 @@ struct Row {
   double agreement() const { return judged ? double(judged_agree) / judged : 1.0; }
   bool failed() const {
     if (!skipped.empty()) return false;
-    return cross_isa_mismatch > 0 || (watertight_claimed && (cracks > 0 || double_hits > 0)) ||
+    return cross_isa_mismatch > 0 || model_mismatch > 0 || (watertight_claimed && (cracks > 0 || double_hits > 0)) ||
            (embree_compared && agreement() < threshold);
   }
 };
@@ -127,6 +127,7 @@ nlohmann::json to_json(const Row& r) {
   j["t_ulps"] = {{"median", ulp[0]}, {"p99", ulp[1]}, {"max", ulp[2]}};
   j["uv_abs_max"] = r.uv_reported ? nlohmann::json(r.uv_abs_max) : nlohmann::json(nullptr);
   j["cross_isa_mismatch"] = r.cross_isa_mismatch;
+  j["model_mismatch"] = r.model_mismatch;
   j["cracks"] = r.watertight_claimed ? nlohmann::json(r.cracks) : nlohmann::json(nullptr);
   j["double_hits"] = r.watertight_claimed ? nlohmann::json(r.double_hits) : nlohmann::json(nullptr);
   j["pass"] = !r.failed();
@@ -146,6 +147,7 @@ int run(const Args& a) {
   const Prims kind = polygons ? Prims::polygons : Prims::triangles;
   const auto tests = tests_for(polygons, a.test);
   const auto isas = isas_for(a.isa);
+  const Model model = model_for(a.model);
   std::vector<std::string> workloads = workload_names(kind);
   if (a.workload != "all") {
     if (std::find(workloads.begin(), workloads.end(), a.workload) == workloads.end())
@@ -191,7 +193,7 @@ int run(const Args& a) {
         progress.step(wl + ": " + t.name, done);
         const std::string refusal = soup.refusal(t);
         Results scalar(n);
-        if (refusal.empty()) run_test(soup, t, rays, scalar, Isa::scalar, threads);
+        if (refusal.empty()) run_test(soup, t, rays, scalar, Isa::scalar, threads, model);
         for (Isa isa : isas) {
           Row& r = table[{t.name, isa}];
           r.prims = a.prims, r.test = t.name, r.isa = std::string(to_string(isa)), r.workload = wl;
@@ -204,7 +206,8 @@ int run(const Args& a) {
           }
           Results ours(n);
           if (isa == Isa::scalar) ours = scalar;
-          else run_test(soup, t, rays, ours, isa, threads);
+          else run_test(soup, t, rays, ours, isa, threads, model);
+          r.model_mismatch = model_mismatches(soup, t, rays, ours, model, isa, threads);
           std::optional<std::vector<int>> claimed;
           if (t.watertight && c.single_crossing) {
             claimed = claims(c.mesh, t, rays, isa, threads);
@@ -257,6 +260,7 @@ int run(const Args& a) {
     j["rays_per_workload"] = a.rays;
     j["seed"] = a.seed;
     j["best_isa"] = std::string(to_string(best_isa()));
+    j["model"] = a.model;
     for (const Row& r : rows) j["rows"].push_back(to_json(r));
     j["pass"] = status == 0;
     j["reproducers"] = {{"file", a.repro}, {"written", repro.written}, {"omitted_near_boundary", repro.omitted}};

@@ -11,6 +11,7 @@ struct Args {
   std::string prims = "triangles";  // triangles | polygons
   std::string test = "all";
   std::string isa = "all";
+  std::string model = "auto";       // the model whose answers are judged; the others must match it
   std::string workload = "all";
   std::size_t rays = 100000;        // per workload
   std::uint64_t seed = 1;
@@ -24,7 +25,8 @@ struct Args {
   std::string replay;
 };
 
-// Returns the exit status: 0, or 1 when (a) an ISA differs from scalar, (b) a test
+// Returns the exit status: 0, or 1 when (a) an ISA or a scene model differs from scalar
+// in the judged model, (b) a test
 // documented as watertight cracks or double-hits, or (c) agreement with Embree away
 // from the boundary falls below its threshold.
 int run(const Args& args);

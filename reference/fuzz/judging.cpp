@@ -58,18 +58,39 @@ std::string AnySoup::refusal(const TestRef& t) const {
   return "";
 }
 
-void run_test(const AnySoup& soup, const TestRef& t, const RayView& rays, Results& out, Isa isa, unsigned threads) {
+void run_test(const AnySoup& soup, const TestRef& t, const RayView& rays, Results& out, Isa isa, unsigned threads,
+              Model model) {
   parallel(rays.count, threads, [&](std::size_t b, std::size_t e) {
     if (t.polygon) {
       PolygonOptions o;
-      o.test = PolygonTest(t.id), o.isa = isa;
+      o.test = PolygonTest(t.id), o.isa = isa, o.model = model;
       intersect(*soup.poly, slice(rays, b, e), out.view(b, e), o);
     } else {
       TriangleOptions o;
-      o.test = TriangleTest(t.id), o.isa = isa;
+      o.test = TriangleTest(t.id), o.isa = isa, o.model = model;
       intersect(*soup.tri, slice(rays, b, e), out.view(b, e), o);
     }
   });
+}
+
+Model model_for(const std::string& which) {
+  const auto model = parse_model(which);
+  if (!model) throw Error("--model: unknown model '" + which + "' (auto, soup, blocks, embree)");
+  return *model;
+}
+
+std::size_t model_mismatches(const AnySoup& soup, const TestRef& t, const RayView& rays, const Results& ours,
+                             Model judged, Isa isa, unsigned threads) {
+  const std::size_t prims = t.polygon ? soup.poly->size() : soup.tri->size();
+  judged = choose_model(judged, prims);
+  std::size_t bad = 0;
+  for (Model m : {Model::soup, Model::blocks, Model::embree}) {
+    if (m == judged) continue;
+    Results other(rays.count);
+    run_test(soup, t, rays, other, isa, threads, m);
+    for (std::size_t i = 0; i < rays.count; ++i) bad += !other.same(ours, i);
+  }
+  return bad;
 }
 
 std::vector<int> claims(const scenes::Mesh& m, const RayView& rays, unsigned threads, const OccludedOne& occluded_one) {

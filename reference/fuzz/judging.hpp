@@ -68,7 +68,15 @@ struct AnySoup {
   std::string refusal(const TestRef& t) const;
 };
 
-void run_test(const AnySoup& soup, const TestRef& t, const RayView& rays, Results& out, Isa isa, unsigned threads);
+void run_test(const AnySoup& soup, const TestRef& t, const RayView& rays, Results& out, Isa isa, unsigned threads,
+              Model model = Model::soup);
+
+// The model --model names ("auto", "soup", "blocks", "embree"); throws naming a bad one.
+Model model_for(const std::string& which);
+// Rays where any scene model other than `judged` gives results that differ in a bit from
+// `ours` (which `judged` gave).
+std::size_t model_mismatches(const AnySoup& soup, const TestRef& t, const RayView& rays, const Results& ours,
+                             Model judged, Isa isa, unsigned threads);
 
 // Per-ray count of primitives that accept the ray, asking each primitive alone:
 // `occluded_one(face, rays, out)` answers for a one-face mesh.

@@ -31,7 +31,7 @@ struct Record {
   double value = 0, distance = 0;
   bool embree = false;
   fuzz::Tally tally;
-  std::size_t hits = 0, clear_wrong = 0, nan_outputs = 0, cross_isa_mismatch = 0;
+  std::size_t hits = 0, clear_wrong = 0, nan_outputs = 0, cross_isa_mismatch = 0, model_mismatch = 0;
   bool claims_counted = false;
   std::size_t cracks = 0, double_hits = 0;
   std::string refused;
@@ -130,7 +130,7 @@ nlohmann::json to_json(const Record& r) {
   j["double_hits"] = r.claims_counted ? nlohmann::json(r.double_hits) : nlohmann::json(nullptr);
   j["t_ulps"] = {{"median", q[0]}, {"p99", q[1]}, {"max", q[2]}};
   j["nan_outputs"] = r.nan_outputs;
-  if (!r.embree) j["cross_isa_mismatch"] = r.cross_isa_mismatch;
+  if (!r.embree) j["cross_isa_mismatch"] = r.cross_isa_mismatch, j["model_mismatch"] = r.model_mismatch;
   if (r.ns_per_test >= 0) j["ns_per_test"] = r.ns_per_test;
   if (!r.angle_error.empty()) {
     std::vector<double> e = r.angle_error;
@@ -152,6 +152,8 @@ std::vector<std::string> violations(const std::vector<Record>& records) {
     if (r.nan_outputs) out.push_back(where + std::to_string(r.nan_outputs) + " NaN outputs");
     if (r.embree) continue;
     if (r.cross_isa_mismatch) out.push_back(where + std::to_string(r.cross_isa_mismatch) + " results differ from scalar");
+    if (r.model_mismatch)
+      out.push_back(where + std::to_string(r.model_mismatch) + " results differ between scene models");
     const bool partitions = (r.sweep == "shared-edges" && r.test == "watertight") ||
                             (r.sweep == "poly-shared-edges" && r.test == "winding");
     if (partitions && (r.cracks || r.double_hits))
@@ -197,6 +199,7 @@ void print(const std::vector<Record>& records, const std::string& isa) {
       note += b;
     }
     if (r.cross_isa_mismatch) note += " cross_isa " + std::to_string(r.cross_isa_mismatch);
+    if (r.model_mismatch) note += " models " + std::to_string(r.model_mismatch);
     std::printf("%-14s %-16s %7zu %7zu %7zu %7zu %7zu %6s %6s %6u %7u %8u%s\n", r.label.c_str(), r.test.c_str(),
                 r.tally.rays, r.tally.false_hit, r.tally.false_miss, r.tally.wrong_prim, r.clear_wrong,
                 r.claims_counted ? std::to_string(r.cracks).c_str() : "-",
@@ -215,6 +218,7 @@ int run(const Args& a) {
   if (a.rays == 0) throw Error("--rays: needs at least one ray per point");
   embree::init_device();
   const auto isas = fuzz::isas_for(a.isa);
+  const Model model = fuzz::model_for(a.model);
   const unsigned threads = fuzz::thread_count(a.threads);
   const bool tty = isatty(2);
   const auto start = std::chrono::steady_clock::now();
@@ -248,7 +252,7 @@ int run(const Args& a) {
         for (const TestRef& t : tests) {
           const std::string refusal = soup.refusal(t);
           Results scalar(n);
-          if (refusal.empty()) fuzz::run_test(soup, t, rays, scalar, Isa::scalar, threads);
+          if (refusal.empty()) fuzz::run_test(soup, t, rays, scalar, Isa::scalar, threads, model);
           std::vector<double> angles;
           if (refusal.empty() && !p.aimed_face.empty() && t.name == "winding_angle")
             angles = angle_errors(c, *soup.poly, p.aimed_face);
@@ -260,8 +264,9 @@ int run(const Args& a) {
             }
             Results ours(n);
             if (isa == Isa::scalar) ours = scalar;
-            else fuzz::run_test(soup, t, rays, ours, isa, threads);
+            else fuzz::run_test(soup, t, rays, ours, isa, threads, model);
             for (std::size_t i = 0; i < n; ++i) r.cross_isa_mismatch += !ours.same(scalar, i);
+            r.model_mismatch += fuzz::model_mismatches(soup, t, rays, ours, model, isa, threads);
             std::vector<int> claimed;
             if (claims) claimed = fuzz::claims(c.mesh, t, rays, isa, threads);
             tally(r, ours, oracle.for_test(t), claims ? &claimed : nullptr);

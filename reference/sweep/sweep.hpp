@@ -14,6 +14,7 @@ struct Args {
   std::uint64_t seed = 1;
   unsigned threads = 0;     // 0: every core
   std::string isa = "all";
+  std::string model = "auto";  // the model whose answers are judged; the others must match it
   std::string json;
   std::string repro;        // reproducers of the clear wrong answers ("" writes none)
   bool check = false;       // assert the documented guarantees (exit status 1 if one fails)

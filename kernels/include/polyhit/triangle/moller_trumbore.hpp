@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/plain_ray.hpp"
@@ -18,8 +19,8 @@
 namespace polyhit::triangle {
 
 struct MollerTrumbore : simd::PlainRay {
-  // Stored per triangle: v0, E1, E2, G.
-  enum Field { v0x, v0y, v0z, e1x, e1y, e1z, e2x, e2y, e2z, gx, gy, gz, field_count };
+  // Stored per triangle: v0, E1, E2, G, and |G|_1 for the grazing guard.
+  enum Field { v0x, v0y, v0z, e1x, e1y, e1z, e2x, e2y, e2z, gx, gy, gz, g_l1, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
@@ -27,9 +28,10 @@ struct MollerTrumbore : simd::PlainRay {
   static int pack(const std::array<Vec3, 3>& p, float* out) {
     const float e1[3] = {p[0].x - p[1].x, p[0].y - p[1].y, p[0].z - p[1].z};
     const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
-    const float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
+    float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
                                        e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                                       e1[0] * e2[1] - e1[1] * e2[0]};
+                                       e1[0] * e2[1] - e1[1] * e2[0], 0.f};
+    values[g_l1] = std::fabs(values[gx]) + std::fabs(values[gy]) + std::fabs(values[gz]);
     for (int i = 0; i < field_count; ++i) out[i] = values[i];
     return 0;
   }
@@ -57,6 +59,12 @@ struct MollerTrumbore : simd::PlainRay {
     // no test of its own: it leaves only U = V = 0, and then t = T/0 is NaN or +-inf, which
     // the depth test rejects (tnear and tfar are clamped to finite values).
     valid = valid & (U >= F(0.f)) & (V >= F(0.f)) & (U + V <= abs_den) & (abs_den <= F(simd::max_float));
+    // Grazing guard: below an incidence of about 2^-16 rad (|d.G| <= 2^-16 |d|_1 |G|_1)
+    // U, V and den are all rounding noise, and the test would accept coplanar triangles
+    // anywhere along the line, with a t that is noise too. It misses there instead, so
+    // that its answers do not depend on which primitives a scene model culls.
+    const F d_l1 = simd::abs(r.d[0]) + simd::abs(r.d[1]) + simd::abs(r.d[2]);
+    valid = valid & (abs_den > F(0x1p-16f) * (d_l1 * prim(g_l1)));
     // d . G > 0 is a front face (d . n < 0 with n = (v1-v0) x (v2-v0) = -G).
     if constexpr (Cull) valid = valid & (den > F(0.f));
 

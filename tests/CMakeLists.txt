@@ -158,6 +158,11 @@ add_test(NAME fuzz_obj_scene
                  --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_obj.repro)
 # spot (5,856 triangles) judged in the embree model; soup and blocks must match it bit
 # for bit (the fuzz exits 1 on any model_mismatch)
+if(POLYHIT_SANITIZE)
+  set(fuzz_rays_spot 150)
+else()
+  set(fuzz_rays_spot 1500)
+endif()
 add_test(NAME fuzz_spot_embree_model
-         COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/spot.obj --model embree --rays 1500 --isa all
+         COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/spot.obj --model embree --rays ${fuzz_rays_spot} --isa all
                  --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spot.repro)

@@ -175,7 +175,8 @@ TEST(Models, EmptySoupMissesInEveryModel) {
 TEST(Models, AutomaticPicksByPrimitiveCount) {
   EXPECT_EQ(choose_model(Model::automatic, 1), Model::soup);
   EXPECT_EQ(choose_model(Model::automatic, soup_max_prims), Model::soup);
-  EXPECT_EQ(choose_model(Model::automatic, soup_max_prims + 1), Model::blocks);
+  EXPECT_EQ(choose_model(Model::automatic, soup_max_prims + 1),
+            soup_max_prims < blocks_max_prims ? Model::blocks : Model::embree);
   EXPECT_EQ(choose_model(Model::automatic, blocks_max_prims + 1), Model::embree);
   EXPECT_EQ(choose_model(Model::blocks, 1), Model::blocks);
   EXPECT_EQ(parse_model("auto"), Model::automatic);

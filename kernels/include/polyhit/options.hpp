@@ -51,10 +51,11 @@ std::string_view to_string(Model model);
 std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "blocks", "embree"
 
 // The documented rule behind Model::automatic: soup up to soup_max_prims primitives,
-// blocks up to blocks_max_prims, embree beyond (crossovers measured with polyhit-bench's
-// model/ family; see the README).
-inline constexpr std::size_t soup_max_prims = 32;
-inline constexpr std::size_t blocks_max_prims = 512;
+// blocks up to blocks_max_prims, embree beyond. From polyhit-bench's model/ family (see
+// the README): the soup won at K = 16 and 256, embree at 4,096, and blocks at none, so
+// the blocks range is empty.
+inline constexpr std::size_t soup_max_prims = 384;
+inline constexpr std::size_t blocks_max_prims = soup_max_prims;
 Model choose_model(Model requested, std::size_t prim_count);
 
 // The documented rule behind Layout::automatic.

@@ -190,6 +190,9 @@ void bvh_trace(const EmbreeBvh& bvh, LeafFn leaf, void* state, const float org[3
     leave = std::min(leave, std::max(t0, t1));
   }
   if (!(enter <= leave)) return;
+  // a tiny direction component makes t huge: keep both ends representable as floats
+  constexpr double big = std::numeric_limits<float>::max();
+  enter = std::clamp(enter, -big, big), leave = std::clamp(leave, -big, big);
   LeafContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.leaf = leaf;
@@ -198,12 +201,13 @@ void bvh_trace(const EmbreeBvh& bvh, LeafFn leaf, void* state, const float org[3
   const double shift = ctx.shift;  // the t that Embree's t = 0 stands for
   RTCRayHit rh;
   RTCRay& r = rh.ray;
-  r.org_x = static_cast<float>(org[0] + shift * dir[0]);
-  r.org_y = static_cast<float>(org[1] + shift * dir[1]);
-  r.org_z = static_cast<float>(org[2] + shift * dir[2]);
+  const auto to_float = [&](double x) { return static_cast<float>(std::clamp(x, -big, big)); };
+  r.org_x = to_float(org[0] + shift * dir[0]);
+  r.org_y = to_float(org[1] + shift * dir[1]);
+  r.org_z = to_float(org[2] + shift * dir[2]);
   r.dir_x = dir[0], r.dir_y = dir[1], r.dir_z = dir[2];
   r.tnear = 0.f;
-  r.tfar = static_cast<float>(std::nextafter(leave - shift, HUGE_VAL));
+  r.tfar = to_float(std::nextafter(leave - shift, HUGE_VAL));
   r.time = 0.f, r.mask = 0xffffffffu, r.id = 0, r.flags = 0;
   if (any_hit) {
     rtcOccluded1(bvh.scene, &ctx.rtc, &r);

@@ -70,6 +70,8 @@ struct BlockTracer {
   void write(const Job& job, std::size_t i) const {
     if constexpr (AnyHit) {
       job.occluded[i] = any ? 1 : 0;
+    } else if (best_t == simd::inf) {
+      write_miss(job.hits, i);  // no lane ever hit: nothing to reduce
     } else {
       const auto s = best.spill();
       std::size_t w = W;

@@ -10,19 +10,27 @@
 //    its rounding (one subtraction and one multiplication: 2 ulps); a zero direction
 //    component tests the origin against the slab exactly, and a component below 2^-100
 //    (whose reciprocal could overflow) leaves that slab out.
-//  - Depth, for watertight only: the segment searched is [tnear - m, tfar' + m], where
-//    tfar' is the closest hit so far and m = 2^-10 |t| + 2^-16 (|o| + R) / |d| (R the
-//    scene's largest |coordinate|). Watertight's t is a convex combination of its
-//    vertices' depths along the ray (all three weights have one sign), so it stays
-//    within the block's depth range however grazing the ray. The other tests compute t
-//    as a plane distance, which at grazing incidence (below ~10^-4 degrees) is noise
-//    several times t itself: no margin would cover it, so for them the models cull by
-//    the line alone, and depth decides nothing.
+//  - Depth (DepthRule): the segment searched is [tnear - m, tfar' + m], where tfar' is
+//    the closest hit so far and m = rel |t| + abs (|o| + R) / |d| (infinity norms; R the
+//    scene's largest |coordinate|), a bound on how far the kernel's t may be from the
+//    t at which the line meets the primitive (and so its block's box).
+//    watertight: rel 2^-10, abs 2^-16. Its t is a convex combination of its vertices'
+//      depths along the ray (the three edge functions share a sign), each within a few
+//      ulps of exact, so it stays in the block's depth range however grazing the ray.
+//    moller_trumbore: rel = abs = 2^-4. t = T/den with T = C.G, den = d.G; to first
+//      order |dt| <= g4 (|C| + |t| |d|) |G|_1 / |den| (g4 = 4u/(1-4u), C = v0 - o
+//      rounded), and the grazing guard keeps |den| > 2^-16 |d|_1 |G|_1, so
+//      |dt| <= 2^-6 (|t| + (|o| + R)/|d|); the stored G tilts the plane by ~4u, which
+//      moves the meeting point by at most 2^-6 R/|d| more. The margin doubles the sum.
+//    The other tests compute t as a plane distance with no such guard, which at
+//    grazing incidence (below ~10^-4 degrees) is noise several times t itself: for
+//    them the models cull by the line alone, and depth decides nothing.
 #pragma once
 
-#include <type_traits>
+#include <optional>
 
 #include "block_tracer.hpp"
+#include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
 #include "embree_bvh.hpp"
 
@@ -37,14 +45,37 @@ inline float max_abs3(float a, float b, float c) {
 
 // The depth margins of one ray (see above).
 struct DepthMargin {
-  float scale;  // 2^-16 (|o| + R) / |d|, in units of t
-  DepthMargin(const RayView& r, std::size_t i, float extent)
-      : scale(0x1p-16f * (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) + extent) /
+  float rel;
+  float scale;  // abs (|o| + R) / |d|, in units of t
+  DepthMargin(const RayView& r, std::size_t i, float extent, float rel_, float abs_)
+      : rel(rel_),
+        scale(abs_ * (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) + extent) /
               max_abs3(r.dir_x[i], r.dir_y[i], r.dir_z[i])) {}
-  float below(float t) const { return t - 0x1p-10f * simd::abs(t) - scale; }
-  float above(float t) const { return t + 0x1p-10f * simd::abs(t) + scale; }
+  float below(float t) const { return t - rel * simd::abs(t) - scale; }
+  float above(float t) const { return t + rel * simd::abs(t) + scale; }
 };
 }  // namespace
+
+// Which tests' culling may use depth, and with what margin (see above).
+template <class Method>
+struct DepthRule {
+  static constexpr bool prunes = false;
+  static constexpr float rel = 0.f, abs = 0.f;
+};
+template <>
+struct DepthRule<triangle::Watertight> {
+  static constexpr bool prunes = true;
+  static constexpr float rel = 0x1p-10f, abs = 0x1p-16f;
+};
+template <>
+struct DepthRule<triangle::MollerTrumbore> {
+  static constexpr bool prunes = true;
+  static constexpr float rel = 0x1p-4f, abs = 0x1p-4f;
+};
+template <class Method>
+DepthMargin depth_margin(const RayView& r, std::size_t i, float extent) {
+  return DepthMargin(r, i, extent, DepthRule<Method>::rel, DepthRule<Method>::abs);
+}
 
 // One ray against W block boxes at once (the blocks model's flat list).
 template <class Arch>
@@ -91,10 +122,6 @@ struct RayBoxes {
   }
 };
 
-// The tests whose culling may use depth (see above).
-template <class Method>
-inline constexpr bool prunes_by_depth = std::is_same_v<Method, triangle::Watertight>;
-
 template <class Arch>
 typename lanes<Arch>::M first_lanes(std::size_t n) {
   alignas(64) static constexpr std::int32_t iota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
@@ -120,8 +147,8 @@ void trace_box_list(const Job& job, std::size_t i, BlockTracer<Method, Cull, Any
   const Blocks& S = *job.spatial;
   const std::size_t n = S.blocks.size();
   const RayBoxes<Arch> boxes(job.rays, i);
-  const DepthMargin margin(job.rays, i, job.extent);
-  constexpr bool depth = prunes_by_depth<Method>;
+  const DepthMargin margin = depth_margin<Method>(job.rays, i, job.extent);
+  constexpr bool depth = DepthRule<Method>::prunes;
   const float tnear = depth ? margin.below(clamp_tnear(job.rays.tnear[i])) : -simd::inf;
   const float tfar = clamp_tfar(job.rays.tfar[i]);
   for (std::size_t g = 0; g < n && !tracer.any; g += W) {
@@ -147,17 +174,29 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
 
 // ---- Model::embree: Embree's BVH over the same blocks ----
 
+// The per-ray state Embree's callbacks see. The tracer (the kernel's per-ray set-up) is
+// made on the first leaf only: most rays of a miss-heavy batch never reach one.
 template <class Method, bool Cull, bool AnyHit, class Arch>
 struct EmbreeLeaf {
-  BlockTracer<Method, Cull, AnyHit, Arch>& tracer;
+  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  const Job& job;
+  std::size_t ray;
+  int key;
   DepthMargin margin;
+  std::optional<Tracer> tracer;
+
+  Tracer& get() {
+    if (!tracer) tracer.emplace(*job.prims, *job.spatial, broadcast_ray<Arch>(job.rays, ray), key);
+    return *tracer;
+  }
 
   static void call(void* state, unsigned block, float& tfar, float shift) {
     auto& self = *static_cast<EmbreeLeaf*>(state);
-    if (!self.tracer.test_block(block)) return;
+    Tracer& t = self.get();
+    if (!t.test_block(block)) return;
     if constexpr (AnyHit) tfar = -simd::inf;  // Embree's signal: occluded, stop
-    else if constexpr (prunes_by_depth<Method>) {
-      const float limit = self.margin.above(self.tracer.best_t) - shift;
+    else if constexpr (DepthRule<Method>::prunes) {
+      const float limit = self.margin.above(t.best_t) - shift;
       tfar = limit < tfar ? limit : tfar;
     }
   }
@@ -168,19 +207,20 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
   const RayView& r = job.rays;
   const float origin_limit = bvh_origin_limit * job.extent;
   for_each_valid_ray<Method, Cull, AnyHit, Arch>(job, [&](std::size_t i, int key) {
-    BlockTracer<Method, Cull, AnyHit, Arch> tracer(*job.prims, *job.spatial, broadcast_ray<Arch>(r, i), key);
+    EmbreeLeaf<Method, Cull, AnyHit, Arch> leaf{job, i, key, depth_margin<Method>(r, i, job.extent), std::nullopt};
     if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit) {
-      trace_box_list(job, i, tracer);  // beyond what the BVH's pad covers (embree_bvh.hpp)
+      trace_box_list(job, i, leaf.get());  // beyond what the BVH's pad covers (embree_bvh.hpp)
     } else {
-      EmbreeLeaf<Method, Cull, AnyHit, Arch> leaf{tracer, DepthMargin(r, i, job.extent)};
       const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
       const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
-      constexpr bool depth = prunes_by_depth<Method>;
+      constexpr bool depth = DepthRule<Method>::prunes;
       bvh_trace(*job.bvh, &EmbreeLeaf<Method, Cull, AnyHit, Arch>::call, &leaf, org, dir,
                 depth ? leaf.margin.below(clamp_tnear(r.tnear[i])) : -simd::inf,
                 depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, AnyHit);
     }
-    tracer.write(job, i);
+    if (leaf.tracer) leaf.tracer->write(job, i);
+    else if constexpr (AnyHit) job.occluded[i] = 0;
+    else write_miss(job.hits, i);
   });
 }
 

@@ -11,6 +11,7 @@ add_library(polyhit_kernels STATIC
   src/scene_blocks.cpp
   src/tests.cpp
   src/triangle_soup.cpp
+  src/triangulate.cpp
   src/weights.cpp)
 add_library(polyhit::kernels ALIAS polyhit_kernels)
 set_target_properties(polyhit_kernels PROPERTIES OUTPUT_NAME polyhit EXPORT_NAME kernels)

@@ -17,6 +17,7 @@ target_link_libraries(isa_identity_test PRIVATE polyhit::kernels polyhit_scenes 
 foreach(isa scalar sse4_2 avx2 avx512)
   add_test(NAME isa_identity_${isa} COMMAND isa_identity_test --gtest_filter=*/${isa})
 endforeach()
+polyhit_test(triangulate_test)
 polyhit_test(models_test)
 target_link_libraries(models_test PRIVATE polyhit_scenes)
 polyhit_test(agreement_test)
@@ -89,8 +90,15 @@ polyhit_cli_case(bad_header ARGS --scene ${cli_dir}/scene.obj --rays ${cli_dir}/
                  EXPECT_ERROR "bad_header.csv:1: the header must be")
 polyhit_cli_case(bad_value ARGS --scene ${cli_dir}/scene.obj --rays ${cli_dir}/bad_value.csv --test watertight
                  EXPECT_ERROR "bad_value.csv:2: column 8: 'abc' is not a number")
-polyhit_cli_case(triangle_test_on_quads ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test watertight
-                 EXPECT_ERROR "quads.obj:6: the watertight test needs triangles")
+# triangle tests triangulate polygon faces (fans here); prim stays the face. Ray 0 lies on
+# the square's diagonal, which watertight gives to fan triangle 0 (u = 0, v = 1/4); ray 1
+# meets fan triangle 1 from below (u = v = 1/4); ray 4 the pentagon's fan triangle 1.
+foreach(test watertight)
+  polyhit_cli_case(triangle_test_on_quads_${test} ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test ${test}
+                   GOLDEN trace_quads_watertight.csv)
+endforeach()
+polyhit_cli_case(triangle_test_on_bowtie ARGS --scene ${cli_dir}/bowtie.obj --rays ${cli_dir}/rays.csv --test watertight
+                 EXPECT_ERROR "bowtie.obj:6: face 0: its edges cross")
 polyhit_cli_case(unknown_isa ARGS ${scene} --test watertight --isa avx1024 EXPECT_ERROR "unknown ISA 'avx1024'")
 
 # find_package(polyhit) from an outside project, against a fresh install.
@@ -150,6 +158,12 @@ foreach(isa sse4_2 avx2)
     set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}")
   endforeach()
 endforeach()
+add_test(NAME info_scene_quads COMMAND polyhit info --scene ${CMAKE_CURRENT_SOURCE_DIR}/cli/quads.obj)
+set_tests_properties(info_scene_quads PROPERTIES PASS_REGULAR_EXPRESSION
+                     "faces: 2 \\(4 vertices: 1, 5 vertices: 1\\).*concave: 0.*closed: no \\(9 boundary edges.*triangles: 5")
+add_test(NAME info_scene_spot COMMAND polyhit info --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/spot.obj)
+set_tests_properties(info_scene_spot PROPERTIES PASS_REGULAR_EXPRESSION
+                     "faces: 5856 \\(3 vertices: 5856\\).*closed: yes \\(0 boundary.*automatic model: embree.*watertight: soup 36 blocks [0-9]+ embree [0-9]+")
 add_test(NAME info_shows_POLYHIT_ISA COMMAND polyhit info)
 set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=sse4_2"
                      PASS_REGULAR_EXPRESSION "best: sse4_2 \\(POLYHIT_ISA=sse4_2\\)")

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "dispatch.hpp"
 #include "embree_bvh.hpp"
@@ -117,7 +118,19 @@ std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test, Model
 
 void intersect(const TriangleSoup& soup, const RayView& rays, const HitView& hits, const TriangleOptions& options) {
   check_hits(rays, hits);
-  submit(soup, detail::PrimKind::triangles, rays, &hits, nullptr, options);
+  if (!soup.from_faces()) return submit(soup, detail::PrimKind::triangles, rays, &hits, nullptr, options);
+  // triangulated faces: the kernels see triangles; prim and fan are mapped back after
+  std::vector<std::uint32_t> scratch;
+  HitView h = hits;
+  if (!h.prim && h.fan) scratch.resize(rays.count), h.prim = scratch.data();
+  submit(soup, detail::PrimKind::triangles, rays, &h, nullptr, options);
+  if (!h.prim) return;
+  for (std::size_t i = 0; i < rays.count; ++i) {
+    const std::uint32_t p = h.prim[i];
+    if (p == no_hit) continue;
+    if (h.fan) h.fan[i] = soup.fan_of(p);
+    h.prim[i] = soup.face_of(p);
+  }
 }
 
 void intersect(const PolygonSoup& soup, const RayView& rays, const HitView& hits, const PolygonOptions& options) {

@@ -67,25 +67,31 @@ void trace(const TraceArgs& a) {
   const scenes::RaySet rays = io::read_rays_csv(a.rays);
   // `halfspace` names both a triangle and a polygon test: triangles when every face is one
   const bool triangles = tri && (!poly || obj.all_triangles());
+  // name the OBJ line of the face a soup complains about
+  const auto at_line = [&](const Error& e) {
+    const std::string what = e.what();
+    std::size_t face = 0;
+    if (std::sscanf(what.c_str(), "face %zu:", &face) == 1 && face < obj.faces())
+      return Error(a.scene + ":" + std::to_string(obj.face_lines[face]) + ": " + what);
+    return Error(a.scene + ": " + what);
+  };
   if (triangles) {
-    for (std::size_t f = 0; f < obj.faces(); ++f)
-      if (obj.offsets[f + 1] - obj.offsets[f] != 3)
-        throw Error(a.scene + ":" + std::to_string(obj.face_lines[f]) + ": the " + a.test +
-                    " test needs triangles, and this face has " +
-                    std::to_string(obj.offsets[f + 1] - obj.offsets[f]) + " vertices");
-    run(TriangleSoup(obj.positions, obj.indices), rays, *tri, a, *isa);
+    // faces of more than 3 vertices are triangulated; prim stays the face index
+    std::unique_ptr<TriangleSoup> soup;
+    try {
+      soup = obj.all_triangles() ? std::make_unique<TriangleSoup>(obj.positions, obj.indices)
+                                 : std::make_unique<TriangleSoup>(obj.positions, obj.offsets, obj.indices);
+    } catch (const Error& e) {
+      throw at_line(e);
+    }
+    run(*soup, rays, *tri, a, *isa);
   } else {
     std::unique_ptr<PolygonSoup> soup;
     try {
       soup = std::make_unique<PolygonSoup>(obj.positions, obj.offsets, obj.indices);
       soup->prepare(*poly);
     } catch (const Error& e) {
-      // name the OBJ line of the face the soup complains about
-      const std::string what = e.what();
-      std::size_t face = 0;
-      if (std::sscanf(what.c_str(), "face %zu:", &face) == 1 && face < obj.faces())
-        throw Error(a.scene + ":" + std::to_string(obj.face_lines[face]) + ": " + what);
-      throw Error(a.scene + ": " + what);
+      throw at_line(e);
     }
     run(*soup, rays, *poly, a, *isa);
   }

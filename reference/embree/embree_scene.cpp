@@ -1,5 +1,7 @@
 #include "embree_scene.hpp"
 
+#include "polyhit/triangulate.hpp"
+
 #include <embree3/rtcore.h>
 
 #include <array>
@@ -21,45 +23,12 @@ RTCDevice device() {
 
 constexpr float inf = std::numeric_limits<float>::infinity();
 
-// 2D coordinates after dropping the dominant axis of the Newell normal, and its sign
-void project(const std::vector<Vec3>& p, std::vector<double>& x, std::vector<double>& y, double& orientation) {
-  double n[3] = {0, 0, 0}, n_fallback[3] = {0, 0, 1};
-  const std::size_t m = p.size();
-  for (std::size_t i = 0; i < m; ++i) {
-    const Vec3 &a = p[i], &b = p[(i + 1) % m];
-    n[0] += (double(a.y) - b.y) * (double(a.z) + b.z);
-    n[1] += (double(a.z) - b.z) * (double(a.x) + b.x);
-    n[2] += (double(a.x) - b.x) * (double(a.y) + b.y);
-  }
-  // a bowtie's lobes cancel in the Newell sum: then the largest fan term decides the plane
-  double largest = 0, sum = 0;
-  for (std::size_t i = 1; i + 1 < m; ++i) {
-    const Vec3 &o = p[0], &a = p[i], &b = p[i + 1];
-    const double u[3] = {double(a.x) - o.x, double(a.y) - o.y, double(a.z) - o.z};
-    const double v[3] = {double(b.x) - o.x, double(b.y) - o.y, double(b.z) - o.z};
-    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    sum += len;
-    if (len > largest) largest = len, n_fallback[0] = c[0], n_fallback[1] = c[1], n_fallback[2] = c[2];
-  }
-  if (std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) < 1e-3 * sum) n[0] = n_fallback[0], n[1] = n_fallback[1], n[2] = n_fallback[2];
-  const int axis = std::abs(n[0]) >= std::abs(n[1]) ? (std::abs(n[0]) >= std::abs(n[2]) ? 0 : 2)
-                                                    : (std::abs(n[1]) >= std::abs(n[2]) ? 1 : 2);
-  orientation = n[axis] >= 0 ? 1 : -1;
-  x.clear(), y.clear();
-  for (const Vec3& v : p) x.push_back(component(v, (axis + 1) % 3)), y.push_back(component(v, (axis + 2) % 3));
-}
-
 // Embree's own precondition (RayK::valid, asserted in Debian's build): finite origin and
 // direction components, and tnear, tfar not NaN. Other rays are not sent; they miss.
 bool accepted(const RayView& r, std::size_t i) {
   const auto fin = [](float x) { return std::abs(x) <= 1.844674352395373e18f; };  // Embree's FLT_LARGE
   return fin(r.org_x[i]) && fin(r.org_y[i]) && fin(r.org_z[i]) && fin(r.dir_x[i]) && fin(r.dir_y[i]) &&
          fin(r.dir_z[i]) && !std::isnan(r.tnear[i]) && !std::isnan(r.tfar[i]);
-}
-
-double cross(double ax, double ay, double bx, double by, double cx, double cy) {
-  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
 }
 
 }  // namespace
@@ -94,57 +63,6 @@ void init_device(const std::string& isa) {
   });
 }
 
-bool is_simple(const std::vector<Vec3>& polygon) {
-  std::vector<double> x, y;
-  double orient;
-  project(polygon, x, y, orient);
-  const std::size_t m = x.size();
-  const auto seg = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t l) {
-    const double d1 = cross(x[i], y[i], x[j], y[j], x[k], y[k]), d2 = cross(x[i], y[i], x[j], y[j], x[l], y[l]);
-    const double d3 = cross(x[k], y[k], x[l], y[l], x[i], y[i]), d4 = cross(x[k], y[k], x[l], y[l], x[j], y[j]);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
-  };
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t k = i + 2; k < m; ++k) {
-      if (i == 0 && k == m - 1) continue;  // adjacent through the closing edge
-      if (seg(i, (i + 1) % m, k, (k + 1) % m)) return false;
-    }
-  return true;
-}
-
-std::vector<std::array<std::uint32_t, 3>> ear_clip(const std::vector<Vec3>& polygon) {
-  std::vector<double> x, y;
-  double orient;
-  project(polygon, x, y, orient);
-  std::vector<std::uint32_t> left(polygon.size());
-  for (std::uint32_t i = 0; i < left.size(); ++i) left[i] = i;
-  std::vector<std::array<std::uint32_t, 3>> out;
-  while (left.size() > 3) {
-    bool clipped = false;
-    for (std::size_t i = 0; i < left.size() && !clipped; ++i) {
-      const std::uint32_t a = left[(i + left.size() - 1) % left.size()], b = left[i], c = left[(i + 1) % left.size()];
-      if (orient * cross(x[a], y[a], x[b], y[b], x[c], y[c]) <= 0) continue;  // reflex or flat corner
-      bool empty = true;
-      for (std::uint32_t q : left) {
-        if (q == a || q == b || q == c) continue;
-        if (orient * cross(x[a], y[a], x[b], y[b], x[q], y[q]) >= 0 &&
-            orient * cross(x[b], y[b], x[c], y[c], x[q], y[q]) >= 0 &&
-            orient * cross(x[c], y[c], x[a], y[a], x[q], y[q]) >= 0) {
-          empty = false;
-          break;
-        }
-      }
-      if (!empty) continue;
-      out.push_back({a, b, c});
-      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
-      clipped = true;
-    }
-    if (!clipped) return {};  // not simple
-  }
-  out.push_back({left[0], left[1], left[2]});
-  return out;
-}
-
 struct Scene::Impl {
   RTCScene scene = nullptr;
   std::vector<std::uint32_t> prim_of;  // Embree primID -> polyhit primitive
@@ -176,27 +94,19 @@ Scene::Scene(const scenes::Mesh& mesh, Shape shape, Mode mode) : impl_(std::make
     for (std::uint32_t f = 0; f < faces; ++f) {
       const std::vector<Vec3> poly = mesh.face(f);
       const std::uint32_t* fi = &mesh.indices[mesh.offsets[f]];
-      std::vector<double> x, y;
-      double orient;
-      project(poly, x, y, orient);
-      // convex: every turn the same way (the fan from vertex 0 then covers it exactly)
-      bool convex = true;
-      for (std::size_t i = 0; i < poly.size() && convex; ++i) {
-        const std::size_t j = (i + 1) % poly.size(), k = (i + 2) % poly.size();
-        convex = orient * cross(x[i], y[i], x[j], y[j], x[k], y[k]) >= 0;
-      }
-      if (convex && is_simple(poly)) {
-        for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
-          idx.insert(idx.end(), {fi[0], fi[k], fi[k + 1]}), impl_->prim_of.push_back(f), impl_->fan_of.push_back(k - 1);
-        continue;
-      }
-      const auto ears = is_simple(poly) ? ear_clip(poly) : std::vector<std::array<std::uint32_t, 3>>{};
-      if (ears.empty()) {
+      // polyhit's own triangulation: the fan from vertex 0 when convex, else ear clipping
+      const auto tris = triangulate(poly);
+      if (tris.empty()) {  // not simple: left out
         included_[f] = false;
         continue;
       }
-      for (const auto& e : ears)
-        idx.insert(idx.end(), {fi[e[0]], fi[e[1]], fi[e[2]]}), impl_->prim_of.push_back(f), impl_->fan_of.push_back(0);
+      bool is_fan = true;
+      for (std::uint32_t k = 0; k < tris.size(); ++k) is_fan = is_fan && tris[k] == std::array<std::uint32_t, 3>{0, k + 1, k + 2};
+      for (std::uint32_t k = 0; k < tris.size(); ++k) {
+        const auto& e = tris[k];
+        idx.insert(idx.end(), {fi[e[0]], fi[e[1]], fi[e[2]]});
+        impl_->prim_of.push_back(f), impl_->fan_of.push_back(is_fan ? k : 0);
+      }
     }
   }
   RTCGeometry g = rtcNewGeometry(dev, impl_->quads ? RTC_GEOMETRY_TYPE_QUAD : RTC_GEOMETRY_TYPE_TRIANGLE);

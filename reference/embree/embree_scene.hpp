@@ -35,7 +35,8 @@ void init_device(const std::string& isa = "");
 
 // How polyhit primitives become Embree primitives.
 //   triangles: one RTC triangle each.
-//   polygons:  convex ones as a fan from vertex 0, concave simple ones by ear clipping;
+//   polygons:  polyhit::triangulate: convex ones as a fan from vertex 0, concave simple
+//              ones by ear clipping;
 //              prim_of maps every Embree triangle back to its polygon, fan_of to the fan
 //              triangle (meaningful for convex polygons). Self-intersecting polygons are
 //              left out: the oracle alone judges them.
@@ -62,11 +63,5 @@ class Scene {
   std::unique_ptr<Impl> impl_;
   std::vector<bool> included_;
 };
-
-// Ear clipping of a simple polygon in its dominant-axis projection. Returns triangles as
-// vertex positions in the polygon, or nothing when the polygon is not simple.
-std::vector<std::array<std::uint32_t, 3>> ear_clip(const std::vector<Vec3>& polygon);
-// True when no two non-adjacent edges of the projected polygon intersect.
-bool is_simple(const std::vector<Vec3>& polygon);
 
 }  // namespace polyhit::embree

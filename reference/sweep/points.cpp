@@ -6,6 +6,7 @@
 
 #include "embree/embree_scene.hpp"
 #include "exact/oracle.hpp"
+#include "polyhit/triangulate.hpp"
 
 namespace polyhit::sweep {
 
@@ -321,7 +322,7 @@ std::vector<Point> vertex_on_ray(std::size_t rays, Rng& rng) {
     for (const Vec3& v : vs)
       if (clean.empty() || v.x != clean.back().x || v.y != clean.back().y) clean.push_back(v);
     while (clean.size() > 1 && clean.back().x == clean.front().x && clean.back().y == clean.front().y) clean.pop_back();
-    if (clean.size() >= 3 && embree::is_simple(clean)) add_polygon(mesh, clean);
+    if (clean.size() >= 3 && is_simple(clean)) add_polygon(mesh, clean);
   }
   const char* kinds[] = {"through", "peak", "valley", "flat"};
   std::vector<std::vector<Vec3>> targets(4);

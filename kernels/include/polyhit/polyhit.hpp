@@ -9,6 +9,7 @@
 #include "polyhit/query.hpp"
 #include "polyhit/tests.hpp"
 #include "polyhit/triangle_soup.hpp"
+#include "polyhit/triangulate.hpp"
 #include "polyhit/types.hpp"
 #include "polyhit/version.hpp"
 #include "polyhit/weights.hpp"

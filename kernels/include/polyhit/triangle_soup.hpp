@@ -29,11 +29,23 @@ struct SoupCache;
 class TriangleSoup {
  public:
   TriangleSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> indices);
+  // A polygon mesh, face f = positions[indices[offsets[f]]] ... positions[indices[offsets[f+1]-1]],
+  // with every face triangulated (polyhit::triangulate: a fan when convex, ear clipping
+  // when concave). Queries then report prim = the face index and HitView::fan = which of
+  // its triangles u and v refer to; ties in t go to the lower (face, triangle). Throws
+  // polyhit::Error naming the face that has under 3 vertices, an index out of range, or
+  // edges that cross (no triangulation).
+  TriangleSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
+               std::span<const std::uint32_t> indices);
   ~TriangleSoup();
   TriangleSoup(TriangleSoup&&) noexcept;
   TriangleSoup& operator=(TriangleSoup&&) noexcept;
 
-  std::size_t size() const { return corners_.size(); }
+  std::size_t size() const { return corners_.size(); }  // triangles (after triangulation)
+  // For a soup built from faces: triangle i's face, and its index in that face's triangles.
+  bool from_faces() const { return !face_of_.empty(); }
+  std::uint32_t face_of(std::size_t i) const { return face_of_[i]; }
+  std::uint32_t fan_of(std::size_t i) const { return fan_of_[i]; }
   const std::array<Vec3, 3>& triangle(std::size_t i) const { return corners_[i]; }
 
   // Precompute `test`'s data now rather than on the first query.
@@ -43,7 +55,10 @@ class TriangleSoup {
   detail::SoupCache& cache() const { return *cache_; }    // internal
 
  private:
+  void finish();  // checks the corners and computes their bounds
+
   std::vector<std::array<Vec3, 3>> corners_;
+  std::vector<std::uint32_t> face_of_, fan_of_;  // from faces only
   std::unique_ptr<detail::SoupCache> cache_;
 };
 

@@ -97,6 +97,12 @@ foreach(test watertight)
   polyhit_cli_case(triangle_test_on_quads_${test} ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test ${test}
                    GOLDEN trace_quads_watertight.csv)
 endforeach()
+# split: the bent square becomes (v0,v1,v2) with z = 0.05 y and (v0,v2,v3) with z = 0.05 x;
+# ray 0 meets the first at z = 0.0125 (t = 0.9875), ray 1 the second from below (t = 2.0125)
+polyhit_cli_case(nonplanar_split ARGS --scene ${cli_dir}/bent.obj --rays ${cli_dir}/rays.csv --test winding
+                 --nonplanar split GOLDEN trace_bent_split.csv)
+polyhit_cli_case(nonplanar_refused ARGS --scene ${cli_dir}/bent.obj --rays ${cli_dir}/rays.csv --test winding
+                 EXPECT_ERROR "bent.obj:6: face 0: not planar: vertex")
 polyhit_cli_case(triangle_test_on_bowtie ARGS --scene ${cli_dir}/bowtie.obj --rays ${cli_dir}/rays.csv --test watertight
                  EXPECT_ERROR "bowtie.obj:6: face 0: its edges cross")
 polyhit_cli_case(unknown_isa ARGS ${scene} --test watertight --isa avx1024 EXPECT_ERROR "unknown ISA 'avx1024'")

@@ -71,6 +71,39 @@ TEST(SoupErrors, NonPlanarPolygonBeyondTheToleranceNamesTheFaceAndVertex) {
   EXPECT_EQ(error_of([&] { PolygonSoup(bent, off, idx, 0.02f); }), "(no error)");
 }
 
+TEST(SoupErrors, NonPlanarSplitTracesTheFaceAsItsTriangles) {
+  // the bent square of the test above, and a flat triangle beside it: with split, face 0
+  // becomes its fan (0,1,2), (0,2,3), and prim still names the face
+  std::vector<Vec3> pos = square;
+  pos[2].z = 0.05f;
+  pos.insert(pos.end(), {{2, 0, 0}, {3, 0, 0}, {2, 1, 0}});
+  const std::vector<std::uint32_t> off = {0, 4, 7}, idx = {0, 1, 2, 3, 4, 5, 6};
+  const PolygonSoup soup(pos, off, idx, default_planarity_tolerance, NonPlanar::split);
+  EXPECT_EQ(soup.size(), 3u);
+  EXPECT_TRUE(soup.split());
+  Rays rays;
+  rays.add({0.75f, 0.25f, 1}, {0, 0, -1});  // below the diagonal: triangle (0,1,2)
+  rays.add({0.25f, 0.75f, 1}, {0, 0, -1});  // above it: triangle (0,2,3)
+  rays.add({2.25f, 0.25f, 1}, {0, 0, -1});  // the triangle face
+  for (PolygonTest t : all_polygon_tests) {
+    PolygonOptions o;
+    o.test = t;
+    Hits h(rays.size());
+    intersect(soup, rays.view(), h.view(), o);
+    EXPECT_EQ(h.prim[0], 0u) << to_string(t);
+    EXPECT_EQ(h.prim[1], 0u) << to_string(t);
+    EXPECT_EQ(h.prim[2], 1u) << to_string(t);
+    EXPECT_EQ(h.fan[0], 0u) << to_string(t);
+    EXPECT_EQ(h.fan[1], 1u) << to_string(t);
+    EXPECT_EQ(h.fan[2], 0u) << to_string(t);
+  }
+  // a convex-only test's refusal names the face, not the part
+  std::vector<Vec3> star = {{0, 0, 0}, {2, 0, 0}, {1, 0.2f, 0}, {2, 2, 0.3f}, {0, 2, 0}};
+  const PolygonSoup bent_star(star, std::vector<std::uint32_t>{0, 5}, std::vector<std::uint32_t>{0, 1, 2, 3, 4},
+                              default_planarity_tolerance, NonPlanar::split);
+  EXPECT_EQ(error_of([&] { bent_star.prepare(PolygonTest::halfspace); }), "(no error)");  // its parts are triangles
+}
+
 TEST(SoupErrors, MismatchedCountsAndNullArraysAreRefusedBeforeAnyOutput) {
   const TriangleSoup soup = make_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   Rays rays;

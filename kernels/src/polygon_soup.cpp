@@ -12,6 +12,7 @@
 #include "polyhit/polygon/winding_angle.hpp"
 #include "convexity.hpp"
 #include "newell.hpp"
+#include "polyhit/triangulate.hpp"
 #include "scene_blocks.hpp"
 
 namespace polyhit {
@@ -67,7 +68,7 @@ std::size_t bytes_of(const PolygonSoup& soup) {
 }  // namespace
 
 PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
-                         std::span<const std::uint32_t> indices, float planarity_tolerance)
+                         std::span<const std::uint32_t> indices, float planarity_tolerance, NonPlanar nonplanar)
     : cache_(std::make_unique<detail::SoupCache>()) {
   for (std::size_t v = 0; v < positions.size(); ++v) {
     const Vec3& p = positions[v];
@@ -92,9 +93,9 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     }
   }
 
-  planes_.reserve(size());
-  for (std::size_t f = 0; f < size(); ++f) {
-    const auto poly = polygon(f);
+  // The plane of polygon `poly` (face f), into planes_; false when it is off its plane
+  // and `refuse` is off, else the Error naming the face and vertex.
+  const auto add_plane = [&](std::span<const Vec3> poly, std::size_t f, bool refuse) {
     const std::size_t n = poly.size();
     // Newell's normal and the centroid, in double
     double nrm[3], c[3] = {0, 0, 0}, lo[3], hi[3];
@@ -136,8 +137,9 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     if (length > 0) {
       for (std::size_t i = 0; i < n; ++i) {
         const double off = (nrm[0] * (poly[i].x - c[0]) + nrm[1] * (poly[i].y - c[1]) + nrm[2] * (poly[i].z - c[2])) / length;
-        if (std::abs(off) > double(planarity_tolerance) * diagonal)
-          throw Error(face_name(f) + ": not planar: vertex " + std::to_string(i) + " is " + std::to_string(std::abs(off)) +
+        if (std::abs(off) <= double(planarity_tolerance) * diagonal) continue;
+        if (!refuse) return false;
+        throw Error(face_name(f) + ": not planar: vertex " + std::to_string(i) + " is " + std::to_string(std::abs(off)) +
                       " off the plane, beyond the tolerance " + std::to_string(planarity_tolerance) +
                       " x the face's diagonal " + std::to_string(diagonal));
       }
@@ -154,7 +156,44 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     for (const Vec3& v : poly)
       for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], component(v, a)), b.hi[a] = std::max(b.hi[a], component(v, a));
     cache_->bounds.push_back(b);
+    return true;
+  };
+  std::vector<std::size_t> off_plane;
+  planes_.reserve(size());
+  for (std::size_t f = 0; f < size(); ++f)
+    if (!add_plane(polygon(f), f, nonplanar == NonPlanar::refuse)) off_plane.push_back(f);
+  if (off_plane.empty()) return;
+
+  // NonPlanar::split: those faces become their triangles, the others stay whole
+  std::vector<Vec3> vertices;
+  std::vector<std::uint32_t> polys{0};
+  std::size_t next = 0;
+  for (std::size_t f = 0; f + 1 < offsets_.size(); ++f) {
+    const auto poly = polygon(f);
+    std::vector<std::array<std::uint32_t, 3>> parts;
+    if (next < off_plane.size() && off_plane[next] == f) {
+      ++next;
+      parts = triangulate(poly);
+      if (parts.empty())
+        throw Error(face_name(f) + ": not planar, and its edges cross in its projection, so it cannot be split");
+    }
+    if (parts.empty()) {  // whole
+      vertices.insert(vertices.end(), poly.begin(), poly.end());
+      polys.push_back(static_cast<std::uint32_t>(vertices.size()));
+      face_of_.push_back(static_cast<std::uint32_t>(f)), fan_base_.push_back(0);
+      continue;
+    }
+    for (std::uint32_t k = 0; k < parts.size(); ++k) {
+      for (std::uint32_t c : parts[k]) vertices.push_back(poly[c]);
+      polys.push_back(static_cast<std::uint32_t>(vertices.size()));
+      face_of_.push_back(static_cast<std::uint32_t>(f)), fan_base_.push_back(k);
+    }
   }
+  vertices_ = std::move(vertices);
+  offsets_ = std::move(polys);
+  planes_.clear();
+  cache_->bounds.clear();
+  for (std::size_t p = 0; p < size(); ++p) add_plane(polygon(p), face_of_[p], true);
 }
 
 PolygonSoup::~PolygonSoup() = default;
@@ -168,7 +207,7 @@ const detail::Prepared& PolygonSoup::prepared(PolygonTest test) const {
     if (needs_convex(test))
       for (std::size_t f = 0; f < size(); ++f)
         if (!planes_[f].convex)
-          throw Error(face_name(f) + ": not convex, and the " + std::string(to_string(test)) +
+          throw Error(face_name(split() ? face_of_[f] : f) + ": not convex, and the " + std::string(to_string(test)) +
                       " test needs convex polygons (use winding or crossing)");
     std::vector<polygon::Geometry> geometry;
     geometry.reserve(size());

@@ -116,26 +116,40 @@ std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test, Model
   return model_bytes(soup, test, model);
 }
 
-void intersect(const TriangleSoup& soup, const RayView& rays, const HitView& hits, const TriangleOptions& options) {
-  check_hits(rays, hits);
-  if (!soup.from_faces()) return submit(soup, detail::PrimKind::triangles, rays, &hits, nullptr, options);
-  // triangulated faces: the kernels see triangles; prim and fan are mapped back after
+namespace {
+// A soup whose primitives are parts of the caller's faces (triangulated or split): the
+// kernels see the parts, and prim and fan are mapped back to the faces after.
+template <class Soup, class Test, class FaceOf, class FanOf>
+void intersect_parts(const Soup& soup, detail::PrimKind kind, const RayView& rays, const HitView& hits,
+                     const Options<Test>& options, FaceOf face_of, FanOf fan_of) {
   std::vector<std::uint32_t> scratch;
   HitView h = hits;
   if (!h.prim && h.fan) scratch.resize(rays.count), h.prim = scratch.data();
-  submit(soup, detail::PrimKind::triangles, rays, &h, nullptr, options);
+  submit(soup, kind, rays, &h, nullptr, options);
   if (!h.prim) return;
   for (std::size_t i = 0; i < rays.count; ++i) {
     const std::uint32_t p = h.prim[i];
     if (p == no_hit) continue;
-    if (h.fan) h.fan[i] = soup.fan_of(p);
-    h.prim[i] = soup.face_of(p);
+    if (h.fan) h.fan[i] = fan_of(p, h.fan[i]);
+    h.prim[i] = face_of(p);
   }
+}
+}  // namespace
+
+void intersect(const TriangleSoup& soup, const RayView& rays, const HitView& hits, const TriangleOptions& options) {
+  check_hits(rays, hits);
+  if (!soup.from_faces()) return submit(soup, detail::PrimKind::triangles, rays, &hits, nullptr, options);
+  intersect_parts(
+      soup, detail::PrimKind::triangles, rays, hits, options, [&](std::uint32_t p) { return soup.face_of(p); },
+      [&](std::uint32_t p, std::uint32_t) { return soup.fan_of(p); });
 }
 
 void intersect(const PolygonSoup& soup, const RayView& rays, const HitView& hits, const PolygonOptions& options) {
   check_hits(rays, hits);
-  submit(soup, detail::PrimKind::polygons, rays, &hits, nullptr, options);
+  if (!soup.split()) return submit(soup, detail::PrimKind::polygons, rays, &hits, nullptr, options);
+  intersect_parts(
+      soup, detail::PrimKind::polygons, rays, hits, options, [&](std::uint32_t p) { return soup.face_of(p); },
+      [&](std::uint32_t p, std::uint32_t fan) { return soup.fan_base(p) + fan; });
 }
 
 void occluded(const TriangleSoup& soup, const RayView& rays, std::span<std::uint8_t> out,

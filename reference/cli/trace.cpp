@@ -1,5 +1,5 @@
 // polyhit trace --scene FILE.obj --rays FILE.csv --test NAME [--query closest|any] [--cull]
-//               [--isa NAME] [--model auto|soup|blocks|embree] --out FILE.csv
+//               [--isa NAME] [--model auto|soup|blocks|embree] [--nonplanar refuse|split] --out FILE.csv
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,7 +15,7 @@ namespace polyhit::cli {
 namespace {
 
 struct TraceArgs {
-  std::string scene, rays, test, query = "closest", isa = "best", model = "auto", out;
+  std::string scene, rays, test, query = "closest", isa = "best", model = "auto", nonplanar = "refuse", out;
   bool cull = false;
 };
 
@@ -88,7 +88,8 @@ void trace(const TraceArgs& a) {
   } else {
     std::unique_ptr<PolygonSoup> soup;
     try {
-      soup = std::make_unique<PolygonSoup>(obj.positions, obj.offsets, obj.indices);
+      soup = std::make_unique<PolygonSoup>(obj.positions, obj.offsets, obj.indices, default_planarity_tolerance,
+                                           a.nonplanar == "split" ? NonPlanar::split : NonPlanar::refuse);
       soup->prepare(*poly);
     } catch (const Error& e) {
       throw at_line(e);
@@ -110,6 +111,9 @@ void add_trace(CLI::App& app) {
   cmd->add_option("--query", args->query, "closest (t, u, v) or any (hit only)")
       ->check(CLI::IsMember({"closest", "any"}));
   cmd->add_flag("--cull", args->cull, "Cull back faces");
+  cmd->add_option("--nonplanar", args->nonplanar,
+                  "Polygon tests: refuse a face off its plane (the default) or split it into triangles")
+      ->check(CLI::IsMember({"refuse", "split"}));
   cmd->add_option("--model", args->model,
                   "Scene model: auto (by primitive count), soup, blocks or embree; every model gives the same answers")
       ->check(CLI::IsMember({"auto", "soup", "blocks", "embree"}));

@@ -21,6 +21,13 @@ struct SoupCache;
 // bounding-box diagonal off its plane.
 inline constexpr float default_planarity_tolerance = 1e-3f;
 
+// What a polygon soup does with a face off its plane beyond the tolerance:
+//   refuse: throw polyhit::Error naming the face and the vertex (the default);
+//   split:  replace it by its triangles (polyhit::triangulate), each planar. Queries then
+//           report prim = the face and HitView::fan = the triangle (plus the fan triangle
+//           of the tests that report one, which is 0 for a triangle).
+enum class NonPlanar { refuse, split };
+
 // Face f has the vertices positions[indices[offsets[f]]] ... positions[indices[offsets[f+1]-1]],
 // in order; offsets has one more element than there are faces and starts at 0.
 //
@@ -38,12 +45,17 @@ inline constexpr float default_planarity_tolerance = 1e-3f;
 class PolygonSoup {
  public:
   PolygonSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
-              std::span<const std::uint32_t> indices, float planarity_tolerance = default_planarity_tolerance);
+              std::span<const std::uint32_t> indices, float planarity_tolerance = default_planarity_tolerance,
+              NonPlanar nonplanar = NonPlanar::refuse);
   ~PolygonSoup();
   PolygonSoup(PolygonSoup&&) noexcept;
   PolygonSoup& operator=(PolygonSoup&&) noexcept;
 
-  std::size_t size() const { return offsets_.size() - 1; }
+  std::size_t size() const { return offsets_.size() - 1; }  // polygons (after any split)
+  // After NonPlanar::split: polygon p's face, and the first fan index it stands for.
+  bool split() const { return !face_of_.empty(); }
+  std::uint32_t face_of(std::size_t p) const { return face_of_[p]; }
+  std::uint32_t fan_base(std::size_t p) const { return fan_base_[p]; }
   std::span<const Vec3> polygon(std::size_t f) const {
     return {vertices_.data() + offsets_[f], offsets_[f + 1] - offsets_[f]};
   }
@@ -68,6 +80,7 @@ class PolygonSoup {
   std::vector<Vec3> vertices_;
   std::vector<std::uint32_t> offsets_;
   std::vector<Plane> planes_;
+  std::vector<std::uint32_t> face_of_, fan_base_;  // after a split only
   std::unique_ptr<detail::SoupCache> cache_;
 };
 

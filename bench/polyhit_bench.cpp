@@ -6,12 +6,14 @@
 //   embree_poly/<api>/<mode>/<workload>/n:<n>   (fans)    embree_quad/...: 4-gons as quads
 //   occ/... and embree_occ/...: any hit
 //   model/<model>/<test>/<scene>/<workload>/<coherence>   (scene: spot or K:<k>)
+//   leaf/<test>/<isa>/<workload>: leaf calls of one ray against 16 triangles (calls_per_s)
 //   embree/<api>/<mode>/<scene>/<workload>/<coherence>    (the same scenes, Embree's triangles)
 // Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <memory>
 #include <new>
@@ -28,6 +30,7 @@ namespace polyhit::bench {
 namespace {
 
 constexpr int ks[] = {1, 4, 16, 64, 256};
+constexpr float inf_f = std::numeric_limits<float>::infinity();
 constexpr int ns[] = {3, 4, 8, 16, 64};
 constexpr Workload workloads[] = {Workload::hit_heavy, Workload::miss_heavy, Workload::mixed};
 constexpr Coherence coherences[] = {Coherence::coherent, Coherence::incoherent};
@@ -161,6 +164,39 @@ const TriangleSoup& model_soup(int k) {
   return *soup;
 }
 
+// Leaf calls, as a caller's BVH makes them: one ray against one leaf of 16 triangles
+// (ranges [16 j, 16 j + 16) of the K = 256 scene), each call keeping the closer hit.
+void register_leaf_calls() {
+  for (Workload w : {Workload::hit_heavy, Workload::miss_heavy})
+    for (TriangleTest t : all_triangle_tests)
+      for (Isa isa : supported_isas()) {
+        const std::string name = "leaf/" + std::string(to_string(t)) + "/" + isa_name(isa) + "/" + to_string(w);
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+          const Data& d = data(false, 256, w, Coherence::incoherent);
+          static std::map<int, std::unique_ptr<TriangleSoup>> soups;
+          auto& soup = soups[0];
+          if (!soup) soup = std::make_unique<TriangleSoup>(d.mesh.positions, d.mesh.indices);
+          TriangleOptions o;
+          o.test = t, o.isa = isa;
+          soup->prepare(t);
+          const RayView all = d.rays->view();
+          float th = inf_f, uh = 0, vh = 0;
+          std::uint32_t ph = no_hit;
+          std::size_t calls = 0, ray = 0, leaf = 0;
+          for (auto _ : s) {
+            const RayView one{all.org_x + ray, all.org_y + ray, all.org_z + ray, all.dir_x + ray, all.dir_y + ray,
+                              all.dir_z + ray, all.tnear + ray, all.tfar + ray, 1};
+            intersect(*soup, PrimRange{16 * leaf, 16}, one, HitView{&th, &uh, &vh, &ph, nullptr, 1}, o);
+            benchmark::DoNotOptimize(ph);
+            ++calls, leaf = (leaf + 1) % 16;
+            if (leaf == 0) ray = (ray + 1) % batch, th = inf_f, ph = no_hit;
+          }
+          s.counters["calls_per_s"] = benchmark::Counter(double(calls), benchmark::Counter::kIsRate);
+          s.counters["tests_per_s"] = benchmark::Counter(16.0 * double(calls), benchmark::Counter::kIsRate);
+        });
+      }
+}
+
 void register_models() {
   const embree::Mode modes[] = {embree::Mode::normal, embree::Mode::robust};
   std::vector<int> scenes_k{0};  // 0: spot
@@ -275,6 +311,7 @@ int main(int argc, char** argv) {
   polyhit::embree::init_device();
   polyhit::bench::register_all();
   polyhit::bench::register_models();
+  polyhit::bench::register_leaf_calls();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("polyhit_best_isa", std::string(polyhit::to_string(polyhit::best_isa())));

@@ -3,6 +3,7 @@
 // by the per-ISA translation units.
 #pragma once
 
+#include <limits>
 #include <utility>
 
 #include "drivers.hpp"
@@ -28,15 +29,17 @@ struct BlockTracer {
   BlockTracer(const Prepared& P_, const Blocks& B_, const simd::RayLanes<Arch>& ray, int key)
       : P(P_), B(B_), rd(Method::prepare(ray, key)) {}
 
-  // Tests block b; true when it gave a hit (any hit) or a closer one (closest hit).
-  bool test_block(std::size_t b) {
+  // Tests block b, its primitives of index in [lo, hi) only; true when it gave a hit (any
+  // hit) or a closer one (closest hit).
+  bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = std::numeric_limits<std::int32_t>::max()) {
     const Blocks::Block& block = B.blocks[b];
     M improved(false);
     for (std::size_t sub = 0; sub < static_cast<std::size_t>(block_lanes); sub += W) {
       const I pid = simd::load_int_lanes<Arch>(B.prim.data() + b * block_lanes + sub);
       const I counts = simd::load_int_lanes<Arch>(B.count.data() + b * block_lanes + sub);
-      const M real = LanePrims<Arch>::int_less(I(-1), pid);
-      if (simd::none(real)) break;  // the rest of the block is padding
+      const M real = LanePrims<Arch>::int_less(I(lo - 1), pid) & LanePrims<Arch>::int_less(pid, I(hi));
+      if (simd::none(LanePrims<Arch>::int_less(I(-1), pid))) break;  // the rest of the block is padding
+      if (simd::none(real)) continue;
       // triangles have no slots: no pointer arithmetic on the empty array's null data()
       const float* slots = B.slots.empty() ? nullptr : B.slots.data() + block.slots + sub;
       const LanePrims<Arch> prim{B.head.data() + block.head + sub, slots, P.slot_floats, block.max_count, counts};
@@ -69,17 +72,17 @@ struct BlockTracer {
   // Ray i's result: the smallest (t, prim) over the lanes.
   void write(const Job& job, std::size_t i) const {
     if constexpr (AnyHit) {
-      job.occluded[i] = any ? 1 : 0;
+      emit_occluded(job, i, any);
     } else if (best_t == simd::inf) {
-      write_miss(job.hits, i);  // no lane ever hit: nothing to reduce
+      emit_miss(job, i);  // no lane ever hit: nothing to reduce
     } else {
       const auto s = best.spill();
       std::size_t w = W;
       for (std::size_t j = 0; j < W; ++j)
         if (s.prim[j] >= 0 && (w == W || s.t[j] < s.t[w] || (s.t[j] == s.t[w] && s.prim[j] < s.prim[w]))) w = j;
-      if (w == W) write_miss(job.hits, i);
+      if (w == W) emit_miss(job, i);
       else
-        write_hit(job.hits, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
+        emit_hit(job, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
                   Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
     }
   }
@@ -104,13 +107,36 @@ POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
   const Prepared& P = *job.prims;
   const Blocks& B = P.blocks();
   const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) job.occluded[i] = 0;
-    else write_miss(job.hits, i);
+    if constexpr (AnyHit) emit_occluded(job, i, false);
+    else emit_miss(job, i);
   };
   // one ray at a time: a "packet" of width 1, broadcast
   for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
     BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, idx[0]), key);
     for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
+    tracer.write(job, idx[0]);
+  });
+}
+
+// ---- leaf calls: a few rays against a range of primitives, in index-ordered blocks ----
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+POLYHIT_FLATTEN void run_leaf_lanes(const Job& job) {
+  const Prepared& P = *job.prims;
+  const Blocks& B = P.index_blocks();
+  const auto lo = static_cast<std::int32_t>(job.first), hi = static_cast<std::int32_t>(job.last);
+  const auto on_invalid = [&](std::size_t i) {
+    if constexpr (AnyHit) emit_occluded(job, i, false);
+    else emit_miss(job, i);
+  };
+  if (job.first >= job.last) {
+    for (std::size_t i = 0; i < job.rays.count; ++i) on_invalid(i);
+    return;
+  }
+  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
+    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, idx[0]), key);
+    const std::size_t end = (job.last - 1) / block_lanes;
+    for (std::size_t b = job.first / block_lanes; b <= end && !tracer.any; ++b) tracer.test_block(b, lo, hi);
     tracer.write(job, idx[0]);
   });
 }

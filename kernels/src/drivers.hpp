@@ -76,6 +76,22 @@ inline void write_hit(const HitView& h, std::size_t i, float t, float u, float v
 }
 inline void write_miss(const HitView& h, std::size_t i) { write_hit(h, i, simd::inf, 0.f, 0.f, no_hit, 0); }
 
+// Ray i's outcome, as the job wants it written: with keep_closer (leaf calls) only a hit
+// that beats the (t, prim) already in the caller's arrays, ties to the lower prim, and
+// never a miss; so several leaf calls compose into the closest hit.
+inline void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uint32_t prim, std::uint32_t fan) {
+  const HitView& h = job.hits;
+  if (job.keep_closer && !(t < h.t[i] || (t == h.t[i] && prim < h.prim[i]))) return;
+  write_hit(h, i, t, u, v, prim, fan);
+}
+inline void emit_miss(const Job& job, std::size_t i) {
+  if (!job.keep_closer) write_miss(job.hits, i);
+}
+inline void emit_occluded(const Job& job, std::size_t i, bool hit) {
+  if (hit) job.occluded[i] = 1;
+  else if (!job.keep_closer) job.occluded[i] = 0;
+}
+
 }  // namespace
 
 // W rays gathered into aligned lanes. Lanes past `n` repeat ray 0 and are not valid.
@@ -160,17 +176,17 @@ struct Best {
 
 // ---- layout (a): W rays in the lanes, each primitive broadcast in turn ----
 
-// One packet against every primitive: closest hit (the Best per lane) or any hit.
+// One packet against the primitives [first, last): closest hit (the Best per lane) or any hit.
 template <class Method, bool Cull, bool AnyHit, class Arch>
-Best<Arch> trace_packet(const Prepared& P, const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid,
-                        int key, typename lanes<Arch>::M& any) {
+Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, const simd::RayLanes<Arch>& lanes_in,
+                        typename lanes<Arch>::M valid, int key, typename lanes<Arch>::M& any) {
   using M = typename lanes<Arch>::M;
   using I = typename lanes<Arch>::I;
   const auto rd = Method::prepare(lanes_in, key);
   Best<Arch> best;
   if constexpr (AnyHit) {
     M todo = valid;
-    for (std::size_t p = 0; p < P.prims && simd::any(todo); ++p) {
+    for (std::size_t p = first; p < last && simd::any(todo); ++p) {
       const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
                                      P.slot_floats, P.count[p]};
       simd::Candidate<Arch> c;
@@ -178,7 +194,7 @@ Best<Arch> trace_packet(const Prepared& P, const simd::RayLanes<Arch>& lanes_in,
     }
     any = valid & !todo;
   } else {
-    for (std::size_t p = 0; p < P.prims; ++p) {
+    for (std::size_t p = first; p < last; ++p) {
       const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
                                      P.slot_floats, P.count[p]};
       simd::Candidate<Arch> c;
@@ -208,12 +224,13 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
   if constexpr (AnyHit) {
     bool hit[W];
     simd::store_mask_lanes<Arch>(hit, any);
-    for (std::size_t j = 0; j < n; ++j) job.occluded[idx[j]] = hit[j] ? 1 : 0;
+    for (std::size_t j = 0; j < n; ++j) emit_occluded(job, idx[j], hit[j]);
   } else {
     // U and V already hold u and v (trace_packet divides)
     const auto s = best.spill();
     for (std::size_t j = 0; j < n; ++j)
-      write_hit(job.hits, idx[j], s.t[j], s.U[j], s.V[j], static_cast<std::uint32_t>(s.prim[j]),
+      if (s.prim[j] < 0) emit_miss(job, idx[j]);
+      else emit_hit(job, idx[j], s.t[j], s.U[j], s.V[j], static_cast<std::uint32_t>(s.prim[j]),
                 Method::reports_fan ? static_cast<std::uint32_t>(s.fan[j]) : 0u);
   }
 }
@@ -280,8 +297,8 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   std::uint32_t pending[pending_max + W];
   std::size_t pending_count = 0;
   const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) job.occluded[i] = 0;
-    else write_miss(job.hits, i);
+    if constexpr (AnyHit) emit_occluded(job, i, false);
+    else emit_miss(job, i);
   };
   const auto flush = [&] {
     for_each_packet<Method, W>(r, pending, pending_count, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
@@ -289,7 +306,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       bucket.gather(r, ids, m);
       M any(false);
       const Best<Arch> best =
-          trace_packet<Method, Cull, AnyHit, Arch>(P, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
+          trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
       scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
     });
     pending_count = 0;
@@ -302,7 +319,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   const RayView rays = r;
   const std::size_t count = rays.count;
   const HitView h = job.hits;
-  const bool store_packets = h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan);
+  const bool store_packets = h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan) && !job.keep_closer;
   for (std::size_t base = 0; base < count; base += W) {
     const std::size_t n = count - base < W ? count - base : W;
     // the rays' indices, for the paths that write ray by ray (not the full packet's stores)
@@ -335,7 +352,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       continue;
     }
     M any(false);
-    const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, lanes_in, valid, key, any);
+    const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, lanes_in, valid, key, any);
     if constexpr (!AnyHit) {
       if (n == W && store_packets) {
         simd::store_unaligned_lanes<Arch>(h.t + base, best.t);

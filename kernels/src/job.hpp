@@ -30,6 +30,10 @@ struct Job {
   RayView rays;
   HitView hits;               // intersect()
   std::uint8_t* occluded;     // occluded()
+  // A leaf call (query.hpp's PrimRange overloads): the soup's primitives [first, last),
+  // and with keep_closer only a hit closer than the caller's is written, no miss.
+  std::size_t first = 0, last = 0;
+  bool keep_closer = false;
 };
 
 // Run a job with the kernels of one architecture. The per-ISA translation units

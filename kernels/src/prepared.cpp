@@ -63,4 +63,13 @@ const Blocks& Prepared::blocks() const {
   return blocks_;
 }
 
+const Blocks& Prepared::index_blocks() const {
+  std::call_once(index_once_, [this] {
+    std::vector<std::size_t> order(prims);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    index_blocks_ = make_blocks(*this, order);
+  });
+  return index_blocks_;
+}
+
 }  // namespace polyhit::detail

@@ -72,10 +72,13 @@ struct Prepared {
   bool uses_key = false;
 
   const Blocks& blocks() const;           // built once, on first use
+  // Blocks in index order, block b holding primitives [16 b, 16 b + 16): for leaf calls
+  // on ranges. Only for the tests that do not group primitives by key.
+  const Blocks& index_blocks() const;
 
  private:
-  mutable std::once_flag blocks_once_;
-  mutable Blocks blocks_;
+  mutable std::once_flag blocks_once_, index_once_;
+  mutable Blocks blocks_, index_blocks_;
 };
 
 }  // namespace polyhit::detail

@@ -61,15 +61,27 @@ std::size_t model_bytes(const Soup& soup, Test test, Model model) {
   return (bytes + soup.size() / 2) / soup.size();
 }
 
+// A leaf call: the range and the keep-closer update (PrimRange overloads); else the whole soup.
+struct Leaf {
+  std::size_t first = 0, count = 0;
+  bool active = false;
+};
+
 template <class Soup, class Test>
 void submit(const Soup& soup, detail::PrimKind kind, const RayView& rays, const HitView* hits, std::uint8_t* occ,
-            const Options<Test>& options) {
+            const Options<Test>& options, Leaf leaf = {}) {
   check_rays(rays);
   const Isa isa = kernel_isa(options.isa);
   const detail::Prepared& prepared = soup.prepared(options.test);  // may throw (non-convex)
+  // a range in primitive lanes uses the index-ordered blocks, which the tests that group
+  // primitives by key do not have: those run a range in ray packets
+  const int lanes = lane_count(isa == Isa::best ? best_isa() : isa);
   const Layout layout =
-      choose_layout(options.layout, rays.count, soup.size(), lane_count(isa == Isa::best ? best_isa() : isa));
-  const Model model = choose_model(options.model, soup.size());
+      leaf.active ? (prepared.uses_key || rays.count >= static_cast<std::size_t>(lanes) ? Layout::ray_packets
+                                                                                         : Layout::primitive_lanes)
+                  : choose_layout(options.layout, rays.count, soup.size(), lanes);
+  // a leaf call is a brute-force query over its range: the caller's BVH is the model
+  const Model model = leaf.active ? Model::soup : choose_model(options.model, soup.size());
   detail::Job job{kind,
                   static_cast<int>(options.test),
                   options.cull_backfaces,
@@ -82,7 +94,10 @@ void submit(const Soup& soup, detail::PrimKind kind, const RayView& rays, const 
                   nullptr,
                   rays,
                   hits ? *hits : HitView{},
-                  occ};
+                  occ,
+                  leaf.active ? leaf.first : 0,
+                  leaf.active ? leaf.first + leaf.count : soup.size(),
+                  leaf.active};
   if (model != Model::soup) {
     const auto& spatial = model == Model::embree ? leaves_model(soup, options.test) : spatial_model(soup, options.test);
     job.spatial = &spatial.blocks;
@@ -108,6 +123,55 @@ void check_out(const RayView& rays, std::span<std::uint8_t> out) {
 }
 
 }  // namespace
+
+namespace {
+template <class Soup>
+Leaf leaf_of(const Soup& soup, PrimRange range) {
+  if (range.first > soup.size() || range.count > soup.size() - range.first)
+    throw Error("PrimRange [" + std::to_string(range.first) + ", +" + std::to_string(range.count) +
+                ") is outside the soup's " + std::to_string(soup.size()) + " primitives");
+  return {range.first, range.count, true};
+}
+void check_keep_closer(const HitView& hits) {
+  if (hits.count && (!hits.t || !hits.prim))
+    throw Error("a leaf call keeps the closer hit, so HitView::t and HitView::prim must be given");
+}
+}  // namespace
+
+namespace {
+// Soups whose primitives are parts of faces map prim back to faces; a range of parts
+// would not mean what the caller asked.
+bool has_parts(const TriangleSoup& soup) { return soup.from_faces(); }
+bool has_parts(const PolygonSoup& soup) { return soup.split(); }
+
+template <class Soup, class Test>
+void leaf_intersect(const Soup& soup, detail::PrimKind kind, PrimRange range, const RayView& rays, const HitView& hits,
+                    const Options<Test>& options) {
+  check_hits(rays, hits);
+  check_keep_closer(hits);
+  if (has_parts(soup)) throw Error("a leaf call needs a soup whose primitives are its faces (none triangulated or split)");
+  submit(soup, kind, rays, &hits, nullptr, options, leaf_of(soup, range));
+}
+}  // namespace
+
+void intersect(const TriangleSoup& soup, PrimRange range, const RayView& rays, const HitView& hits,
+               const TriangleOptions& options) {
+  leaf_intersect(soup, detail::PrimKind::triangles, range, rays, hits, options);
+}
+void intersect(const PolygonSoup& soup, PrimRange range, const RayView& rays, const HitView& hits,
+               const PolygonOptions& options) {
+  leaf_intersect(soup, detail::PrimKind::polygons, range, rays, hits, options);
+}
+void occluded(const TriangleSoup& soup, PrimRange range, const RayView& rays, std::span<std::uint8_t> out,
+              const TriangleOptions& options) {
+  check_out(rays, out);
+  submit(soup, detail::PrimKind::triangles, rays, nullptr, out.data(), options, leaf_of(soup, range));
+}
+void occluded(const PolygonSoup& soup, PrimRange range, const RayView& rays, std::span<std::uint8_t> out,
+              const PolygonOptions& options) {
+  check_out(rays, out);
+  submit(soup, detail::PrimKind::polygons, rays, nullptr, out.data(), options, leaf_of(soup, range));
+}
 
 std::size_t bytes_per_primitive(const TriangleSoup& soup, TriangleTest test, Model model) {
   return model_bytes(soup, test, model);

@@ -132,8 +132,8 @@ typename lanes<Arch>::M first_lanes(std::size_t n) {
 template <class Method, bool Cull, bool AnyHit, class Arch, class PerRay>
 void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
   const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) job.occluded[i] = 0;
-    else write_miss(job.hits, i);
+    if constexpr (AnyHit) emit_occluded(job, i, false);
+    else emit_miss(job, i);
   };
   for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid,
                              [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
@@ -219,8 +219,8 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
                 depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, AnyHit);
     }
     if (leaf.tracer) leaf.tracer->write(job, i);
-    else if constexpr (AnyHit) job.occluded[i] = 0;
-    else write_miss(job.hits, i);
+    else if constexpr (AnyHit) emit_occluded(job, i, false);
+    else emit_miss(job, i);
   });
 }
 
@@ -231,6 +231,7 @@ void run_method(const Job& job) {
       case SceneModel::blocks: return run_blocks<Method, Cull, AnyHit, Arch>(job);
       case SceneModel::embree: return run_embree<Method, Cull, AnyHit, Arch>(job);
       case SceneModel::soup:
+        if (job.prim_lanes && job.keep_closer) return run_leaf_lanes<Method, Cull, AnyHit, Arch>(job);
         if (job.prim_lanes) return run_primitive_lanes<Method, Cull, AnyHit, Arch>(job);
         return run_ray_packets<Method, Cull, AnyHit, Arch>(job);
     }

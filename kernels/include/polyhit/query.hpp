@@ -34,4 +34,30 @@ void occluded(const TriangleSoup& soup, const RayView& rays, std::span<std::uint
 void occluded(const PolygonSoup& soup, const RayView& rays, std::span<std::uint8_t> out,
               const PolygonOptions& options = {});
 
+// ---- leaf calls: polyhit as the leaf test of the caller's own BVH ----
+//
+// The primitives [first, first + count) of a soup, brute force (no scene model). A hit is
+// written only when it is closer than the (t, prim) already in the HitView, ties to the
+// lower prim, and a miss writes nothing: initialise t = +inf and prim = no_hit once, then
+// call once per leaf the ray reaches, in any order, and the result is the closest hit
+// over those leaves, bit for bit what one query over them would give. occluded() writes
+// 1 where a ray hits and leaves the rest. Throws polyhit::Error for a range outside the
+// soup, or a HitView without t or prim.
+//
+//   for (const Leaf& leaf : my_bvh.leaves_hit_by(ray))
+//     polyhit::intersect(soup, {leaf.first, leaf.count}, one_ray, hit, options);
+struct PrimRange {
+  std::size_t first = 0;
+  std::size_t count = 0;
+};
+
+void intersect(const TriangleSoup& soup, PrimRange range, const RayView& rays, const HitView& hits,
+               const TriangleOptions& options = {});
+void intersect(const PolygonSoup& soup, PrimRange range, const RayView& rays, const HitView& hits,
+               const PolygonOptions& options = {});
+void occluded(const TriangleSoup& soup, PrimRange range, const RayView& rays, std::span<std::uint8_t> out,
+              const TriangleOptions& options = {});
+void occluded(const PolygonSoup& soup, PrimRange range, const RayView& rays, std::span<std::uint8_t> out,
+              const PolygonOptions& options = {});
+
 }  // namespace polyhit

@@ -59,9 +59,16 @@ def load(path):
 class Bench:
     """tests/s by benchmark name (single-threaded runs only)."""
 
-    def __init__(self, path):
-        self.context, rows = ratios.load(path)  # the fastest repetition of each case
+    def __init__(self, *paths):
+        self.context, rows = {}, {}
+        for path in paths:  # the fastest repetition of each case, from every file
+            if not os.path.exists(path):
+                continue
+            context, more = ratios.load(path)
+            self.context = self.context or context
+            rows.update(more)
         self.rate = {}
+        self.rays = {}
         for b in rows.values():
             if "tests_per_s" not in b:
                 continue
@@ -69,6 +76,8 @@ class Bench:
             if "/threads:" in name:
                 continue
             self.rate[name] = b["tests_per_s"]
+            if "rays_per_s" in b:
+                self.rays[name] = b["rays_per_s"]
 
     def get(self, name):
         return self.rate.get(name)
@@ -212,6 +221,56 @@ def throughput_vs_k(bench, out, title_tail):
     return crossover
 
 
+MODEL_KS = (1, 16, 256, 4096, 65536, 1000000)
+MODELS = ("soup", "blocks", "embree", "auto")
+MODEL_STYLE = {"soup": "tab:blue", "blocks": "tab:orange", "embree": "tab:green", "auto": "tab:purple"}
+
+
+def embree_best_rays(bench, scene, tail="hit-heavy/incoherent"):
+    found = [r for n, r in bench.rays.items()
+             if n.startswith("embree/") and n.endswith(f"/default/{scene}/{tail}")]
+    return max(found) if found else None
+
+
+def models_vs_k(bench, out, title_tail, tail="hit-heavy/incoherent"):
+    """Rays/s against scene size for every scene model and Embree's triangles, log-log;
+    the first K where the embree model beats the soup is marked."""
+    if not any(n.startswith("model/") for n in bench.rays):
+        return {}
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    crossover = {}
+    for ax, test in zip(axes, ("watertight", "moller_trumbore")):
+        series = {}
+        for m in MODELS:
+            ks = [k for k in MODEL_KS if bench.rays.get(f"model/{m}/{test}/K:{k}/{tail}")]
+            ys = [bench.rays[f"model/{m}/{test}/K:{k}/{tail}"] for k in ks]
+            series[m] = dict(zip(ks, ys))
+            if ks:
+                ax.plot(ks, ys, marker="o", color=MODEL_STYLE[m], ls=":" if m == "auto" else "-",
+                        label=f"polyhit {m}" + (" (automatic)" if m == "auto" else ""))
+        ks = [k for k in MODEL_KS if embree_best_rays(bench, f"K:{k}", tail)]
+        ax.plot(ks, [embree_best_rays(bench, f"K:{k}", tail) for k in ks], marker="*", ms=10, color="black",
+                lw=2, label="Embree default (fastest API)")
+        cross = next((k for k in MODEL_KS if k in series["embree"] and k in series["soup"]
+                      and series["embree"][k] > series["soup"][k]), None)
+        crossover[test] = cross
+        if cross:
+            ax.axvline(cross, color="tab:red", ls="--")
+            ax.text(cross, min(min(v.values()) for v in series.values() if v), f"  embree model beats the soup from K = {cross}",
+                    color="tab:red", fontsize=8, rotation=90, va="bottom")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("K, triangles in the scene")
+        ax.set_ylabel("rays/s")
+        ax.set_title(f"{test}, {tail} rays")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Scene models: rays/s against scene size — {title_tail}")
+    fig.tight_layout()
+    save(fig, out, "models_vs_k")
+    return crossover
+
+
 def hit_vs_miss(bench, out, title_tail, k=16):
     fig, ax = plt.subplots(figsize=(11, 5))
     names, hit, miss = [], [], []
@@ -326,23 +385,25 @@ def sweep_charts(sweep, out, title_tail):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--bench", required=True)
+    ap.add_argument("--bench", required=True, nargs="+", help="polyhit-bench JSON files")
     ap.add_argument("--fuzz-triangles", nargs=2, required=True, metavar=("DEFAULT", "ROBUST"))
     ap.add_argument("--fuzz-polygons", nargs=2, required=True, metavar=("DEFAULT", "ROBUST"))
     ap.add_argument("--sweep", required=True)
     ap.add_argument("--out", default="report")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    bench = Bench(a.bench)
+    bench = Bench(*a.bench)
     title_tail = f"{cpu_name()}, best ISA {bench.context.get('polyhit_best_isa', '?')}, one thread"
     fuzz_tri = [load(p) for p in a.fuzz_triangles]
     fuzz_poly = [load(p) for p in a.fuzz_polygons]
     summary = speed_vs_accuracy(bench, fuzz_tri, fuzz_poly, a.out, title_tail)
     crossover = throughput_vs_k(bench, a.out, title_tail)
     hit_vs_miss(bench, a.out, title_tail)
+    model_crossover = models_vs_k(bench, a.out, title_tail)
     sweep_charts(load(a.sweep), a.out, title_tail)
     with open(os.path.join(a.out, "charts.json"), "w") as f:
-        json.dump({"pareto": {f"{k[0]}/{k[1]}": v for k, v in summary.items()}, "crossover": crossover}, f, indent=1)
+        json.dump({"pareto": {f"{k[0]}/{k[1]}": v for k, v in summary.items()}, "crossover": crossover,
+                   "model_crossover": model_crossover}, f, indent=1)
 
 
 if __name__ == "__main__":

@@ -63,7 +63,7 @@ def main():
     d = sys.argv[1]
     data = os.path.join(d, "data")
     load = lambda name: chart.load(os.path.join(data, name))  # noqa: E731
-    bench = chart.Bench(os.path.join(data, "bench.json"))
+    bench = chart.Bench(os.path.join(data, "bench.json"), os.path.join(data, "bench_models.json"))
     ft = [load("fuzz_triangles_default.json"), load("fuzz_triangles_robust.json")]
     fp = [load("fuzz_polygons_default.json"), load("fuzz_polygons_robust.json")]
     sweep = load("sweep.json")
@@ -165,6 +165,22 @@ def main():
           f"- {wl}: brute force stays ahead of Embree up to K = 256.")
     w("\nBrute force tests every ray against every triangle; Embree's BVH culls, so its tests/s (rays x K / s) grow "
       "with K while polyhit's level off once the per-ray overhead is amortised.\n")
+    if charts.get("model_crossover"):
+        w("## Scene models\n")
+        w("![scene models against K](models_vs_k.png)\n")
+        for t, k in charts["model_crossover"].items():
+            w(f"- `{t}`: the embree model beats the soup from K = {k}." if k else
+              f"- `{t}`: the soup stayed ahead at every K measured.")
+        w("\nOn spot (5,856 triangles, hit-heavy incoherent rays), rays/s:\n")
+        w("| test | soup | blocks | embree | auto | Embree default (fastest API) | embree model / Embree |")
+        w("| --- | --- | --- | --- | --- | --- | --- |")
+        emb = chart.embree_best_rays(bench, "spot")
+        for t in chart.TRI_TESTS:
+            r = {m: bench.rays.get(f"model/{m}/{t}/spot/hit-heavy/incoherent") for m in chart.MODELS}
+            ratio = f"{r['embree'] / emb:.2f}x" if r["embree"] and emb else "-"
+            mr = lambda x: f"{x / 1e6:.2f} M" if x else "-"  # noqa: E731
+            w(f"| `{t}` | " + " | ".join(mr(r[m]) for m in chart.MODELS) + f" | {mr(emb)} | {ratio} |")
+        w("")
     w("## Hit-heavy beside miss-heavy\n")
     w("![hit vs miss](hit_vs_miss.png)\n")
     parts = []

@@ -40,12 +40,17 @@ $BIN/polyhit-bench --benchmark_min_time=0.05 --benchmark_repetitions=3 --benchma
   --benchmark_filter='^((tri|occ)/[a-z_]+/[a-z0-9_]+/packets/(hit|miss)-heavy/coherent/K:[0-9]+(/threads:1)?|(embree|embree_occ)/[0-9M]+/(default|robust)/(hit|miss)-heavy/coherent/K:[0-9]+|poly/[a-z_]+/[a-z0-9_]+/(hit|miss)-heavy/n:8|embree_poly/[0-9M]+/(default|robust)/(hit|miss)-heavy/n:8)$' \
   --benchmark_out=report.tmp/data/bench.json --benchmark_out_format=json > report.tmp/data/bench.txt 2>&1
 
+stage "3b/5 bench: scene models on spot and K = 1..10^6 (hit-heavy incoherent), Embree's triangles beside them"
+$BIN/polyhit-bench --benchmark_min_time=0.05 --benchmark_repetitions=2 --benchmark_enable_random_interleaving=true \
+  --benchmark_filter='^(model/[a-z]+/[a-z_]+/spot/hit-heavy/incoherent|model/[a-z]+/(watertight|moller_trumbore)/K:[0-9]+/hit-heavy/incoherent|embree/[0-9M]+/default/(spot|K:[0-9]+)/hit-heavy/incoherent)$' \
+  --benchmark_out=report.tmp/data/bench_models.json --benchmark_out_format=json > report.tmp/data/bench_models.txt 2>&1
+
 stage "4/5 sweeps: all twelve, $SWEEP_RAYS rays per point, every test and ISA, Embree in both modes"
 $BIN/polyhit sweep --sweep all --rays "$SWEEP_RAYS" --isa all --json report.tmp/data/sweep.json \
   --repro report.tmp/data/sweep.repro > report.tmp/data/sweep.txt
 
 stage "5/5 charts and REPORT.md"
-/usr/bin/python3 bench/chart.py --bench report.tmp/data/bench.json \
+/usr/bin/python3 bench/chart.py --bench report.tmp/data/bench.json report.tmp/data/bench_models.json \
   --fuzz-triangles report.tmp/data/fuzz_triangles_default.json report.tmp/data/fuzz_triangles_robust.json \
   --fuzz-polygons report.tmp/data/fuzz_polygons_default.json report.tmp/data/fuzz_polygons_robust.json \
   --sweep report.tmp/data/sweep.json --out report.tmp > report.tmp/data/charts.txt

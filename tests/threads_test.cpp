@@ -43,5 +43,37 @@ TEST(Threads, ConcurrentQueriesOnOneSoupMatchTheSerialResult) {
   for (int k = 0; k < 8; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
 }
 
+TEST(Threads, ConcurrentFirstUseOfEverySceneModelMatchesTheSerialSoup) {
+  // threads race to build the blocks and the Embree BVH of one fresh soup
+  const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
+  scenes::Rng rng(32);
+  const scenes::RaySet rays = scenes::random_rays(m, 5000, rng);
+  const Rays r{rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.tnear, rays.tfar};
+  std::vector<Hits> ref;
+  for (TriangleTest t : all_triangle_tests) {
+    Hits h(r.size());
+    TriangleOptions o;
+    o.test = t, o.model = Model::soup;
+    intersect(TriangleSoup(m.positions, m.indices), r.view(), h.view(), o);
+    ref.push_back(h);
+  }
+  const TriangleSoup soup(m.positions, m.indices);
+  std::vector<std::thread> threads;
+  std::vector<int> failures(6, 0);
+  for (int k = 0; k < 6; ++k)
+    threads.emplace_back([&, k] {
+      for (std::size_t i = 0; i < all_triangle_tests.size(); ++i) {
+        const std::size_t t = (i + k) % 4;
+        Hits h(r.size());
+        TriangleOptions o;
+        o.test = all_triangle_tests[t], o.model = k % 2 ? Model::embree : Model::blocks;
+        intersect(soup, r.view(), h.view(), o);
+        failures[k] += h.prim != ref[t].prim || h.t != ref[t].t || h.u != ref[t].u;
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
+}
+
 }  // namespace
 }  // namespace polyhit::testing

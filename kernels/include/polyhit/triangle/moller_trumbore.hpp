@@ -13,17 +13,27 @@
 #include <cmath>
 
 #include "polyhit/simd/lanes.hpp"
-#include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
 
-struct MollerTrumbore : simd::PlainRay {
-  // Stored per triangle: v0, E1, E2, G, and |G|_1 for the grazing guard.
-  enum Field { v0x, v0y, v0z, e1x, e1y, e1z, e2x, e2y, e2z, gx, gy, gz, g_l1, field_count };
+struct MollerTrumbore {
+  // Stored per triangle: v0, E1, E2, G, and 2^-16 |G|_1 for the grazing guard.
+  enum Field { v0x, v0y, v0z, e1x, e1y, e1z, e2x, e2y, e2z, gx, gy, gz, g_guard, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
+
+  // Per ray: the ray, and |d|_1 for the grazing guard.
+  template <class Arch>
+  struct RayData {
+    simd::RayLanes<Arch> ray;
+    typename simd::lanes<Arch>::F d_l1;
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) {
+    return {ray, simd::abs(ray.d[0]) + simd::abs(ray.d[1]) + simd::abs(ray.d[2])};
+  }
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
     const float e1[3] = {p[0].x - p[1].x, p[0].y - p[1].y, p[0].z - p[1].z};
@@ -31,7 +41,8 @@ struct MollerTrumbore : simd::PlainRay {
     float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
                                        e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
                                        e1[0] * e2[1] - e1[1] * e2[0], 0.f};
-    values[g_l1] = std::fabs(values[gx]) + std::fabs(values[gy]) + std::fabs(values[gz]);
+    // scaling by a power of two is exact (but for subnormals, which only weaken the guard)
+    values[g_guard] = 0x1p-16f * (std::fabs(values[gx]) + std::fabs(values[gy]) + std::fabs(values[gz]));
     for (int i = 0; i < field_count; ++i) out[i] = values[i];
     return 0;
   }
@@ -63,8 +74,7 @@ struct MollerTrumbore : simd::PlainRay {
     // U, V and den are all rounding noise, and the test would accept coplanar triangles
     // anywhere along the line, with a t that is noise too. It misses there instead, so
     // that its answers do not depend on which primitives a scene model culls.
-    const F d_l1 = simd::abs(r.d[0]) + simd::abs(r.d[1]) + simd::abs(r.d[2]);
-    valid = valid & (abs_den > F(0x1p-16f) * (d_l1 * prim(g_l1)));
+    valid = valid & (abs_den > rd.d_l1 * prim(g_guard));
     // d . G > 0 is a front face (d . n < 0 with n = (v1-v0) x (v2-v0) = -G).
     if constexpr (Cull) valid = valid & (den > F(0.f));
 

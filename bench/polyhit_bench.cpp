@@ -5,7 +5,7 @@
 //   embree/<api>/<mode>/<workload>/<coherence>/K:<k>
 //   embree_poly/<api>/<mode>/<workload>/n:<n>   (fans)    embree_quad/...: 4-gons as quads
 //   occ/... and embree_occ/...: any hit
-//   model/<model>/<test>/<scene>/<workload>/<coherence>   (scene: spot or K:<k>)
+//   model/<model>/<test>/<scene>/<workload>/<coherence>   (scene: spot, K:<k>, or oct-K:<k> octagons)
 //   leaf/<test>/<isa>/<workload>: leaf calls of one ray against 16 triangles (calls_per_s)
 //   embree/<api>/<mode>/<scene>/<workload>/<coherence>    (the same scenes, Embree's triangles)
 // Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
@@ -143,12 +143,12 @@ std::string isa_name(Isa isa) { return std::string(to_string(isa)); }
 constexpr int model_ks[] = {1, 16, 256, 4096, 65536, 1000000};
 constexpr Model models[] = {Model::automatic, Model::soup, Model::blocks, Model::embree};
 
-const Data& model_data(int k, Workload w, Coherence c) {
-  static std::map<std::tuple<int, Workload, Coherence>, std::unique_ptr<Data>> cache;
-  auto& slot = cache[{k, w, c}];
+const Data& model_data(int k, Workload w, Coherence c, bool octagons = false) {
+  static std::map<std::tuple<int, Workload, Coherence, bool>, std::unique_ptr<Data>> cache;
+  auto& slot = cache[{k, w, c, octagons}];
   if (!slot) {
     slot = std::make_unique<Data>();
-    slot->mesh = k == 0 ? spot_mesh() : model_scene(k);
+    slot->mesh = k == 0 ? spot_mesh() : model_scene(k, octagons);
     slot->rays = std::make_unique<Rays>(rays(slot->mesh, w, c, 77u * static_cast<std::uint64_t>(k) + int(w) * 10 + int(c)));
   }
   return *slot;
@@ -195,6 +195,36 @@ void register_leaf_calls() {
           s.counters["tests_per_s"] = benchmark::Counter(16.0 * double(calls), benchmark::Counter::kIsRate);
         });
       }
+}
+
+// Octagon soups in every model, against Embree's fans of them (up to 65,536 octagons).
+void register_polygon_models() {
+  for (int k : {16, 256, 4096, 65536})
+    for (Workload w : {Workload::hit_heavy, Workload::miss_heavy}) {
+      const std::string tail = "oct-K:" + std::to_string(k) + "/" + to_string(w) + "/incoherent";
+      for (Model model : models) {
+        if (model == Model::soup && k > 4096) continue;
+        for (PolygonTest t : {PolygonTest::winding, PolygonTest::crossing}) {
+          const std::string name = "model/" + std::string(to_string(model)) + "/" + std::string(to_string(t)) + "/" + tail;
+          benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+            static std::map<int, std::unique_ptr<PolygonSoup>> soups;
+            auto& soup = soups[k];
+            const Data& d = model_data(k, w, Coherence::incoherent, true);
+            if (!soup) soup = std::make_unique<PolygonSoup>(d.mesh.positions, d.mesh.offsets, d.mesh.indices);
+            PolygonOptions o;
+            o.test = t, o.model = model;
+            run_polyhit(s, *soup, *d.rays, o, false, double(bytes_per_primitive(*soup, t, model)));
+          });
+        }
+      }
+      for (embree::Api api : {embree::Api::one, embree::Api::sixteen})
+        benchmark::RegisterBenchmark(("embree/" + std::string(embree::to_string(api)) + "/default/" + tail).c_str(),
+                                     [=](benchmark::State& s) {
+                                       const Data& d = model_data(k, w, Coherence::incoherent, true);
+                                       const embree::Scene scene(d.mesh, embree::Shape::polygons, embree::Mode::normal);
+                                       run_embree(s, scene, *d.rays, d.mesh.faces(), api, false);
+                                     });
+    }
 }
 
 void register_models() {
@@ -312,6 +342,7 @@ int main(int argc, char** argv) {
   polyhit::bench::register_all();
   polyhit::bench::register_models();
   polyhit::bench::register_leaf_calls();
+  polyhit::bench::register_polygon_models();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("polyhit_best_isa", std::string(polyhit::to_string(polyhit::best_isa())));

@@ -23,18 +23,23 @@ scenes::Mesh triangle_scene(int k) {
   return scenes::random_triangles(static_cast<std::size_t>(k), rng, 0.5f, true);
 }
 
-scenes::Mesh model_scene(int k) {
-  scenes::Rng rng(static_cast<std::uint64_t>(k) * 6151u + 1);
-  scenes::Mesh m = scenes::random_triangles(static_cast<std::size_t>(k), rng, 0.5f, true);
+scenes::Mesh model_scene(int k, bool octagons) {
+  scenes::Rng rng(static_cast<std::uint64_t>(k) * 6151u + (octagons ? 2 : 1));
+  scenes::Mesh m = octagons ? scenes::random_convex_polygons(static_cast<std::size_t>(k), 8, 8, rng, true)
+                            : scenes::random_triangles(static_cast<std::size_t>(k), rng, 0.5f, true);
   const float shrink = std::min(1.f, 2.f / std::cbrt(static_cast<float>(k)));
   for (std::size_t f = 0; f < m.faces(); ++f) {
-    Vec3* v[3];
-    for (int c = 0; c < 3; ++c) v[c] = &m.positions[m.indices[3 * f + c]];
-    const Vec3 centre{(v[0]->x + v[1]->x + v[2]->x) / 3, (v[0]->y + v[1]->y + v[2]->y) / 3,
-                      (v[0]->z + v[1]->z + v[2]->z) / 3};
-    for (Vec3* p : v)
-      *p = {centre.x + (p->x - centre.x) * shrink, centre.y + (p->y - centre.y) * shrink,
-            centre.z + (p->z - centre.z) * shrink};
+    Vec3 centre{0, 0, 0};
+    const std::uint32_t b = m.offsets[f], e = m.offsets[f + 1];
+    const float n = static_cast<float>(e - b);
+    for (std::uint32_t i = b; i < e; ++i) {
+      const Vec3& p = m.positions[m.indices[i]];
+      centre = {centre.x + p.x / n, centre.y + p.y / n, centre.z + p.z / n};
+    }
+    for (std::uint32_t i = b; i < e; ++i) {
+      Vec3& p = m.positions[m.indices[i]];
+      p = {centre.x + (p.x - centre.x) * shrink, centre.y + (p.y - centre.y) * shrink, centre.z + (p.z - centre.z) * shrink};
+    }
   }
   return m;
 }

@@ -17,10 +17,10 @@ inline constexpr std::size_t batch = 4096;
 // K random triangles in the unit cube (well shaped), or 16 convex n-gons.
 scenes::Mesh triangle_scene(int k);
 scenes::Mesh polygon_scene(int n);
-// The scene-model family's soups: K well-shaped triangles spread over the unit cube,
-// each shrunk about its centroid by min(1, 2 / cbrt(K)), so that a ray meets a similar
-// number of them at every K (and a BVH has something to prune).
-scenes::Mesh model_scene(int k);
+// The scene-model family's soups: K well-shaped triangles (or convex octagons) spread
+// over the unit cube, each shrunk about its centroid by min(1, 2 / cbrt(K)), so that a ray
+// meets a similar number of them at every K (and a BVH has something to prune).
+scenes::Mesh model_scene(int k, bool octagons = false);
 // tests/data/spot.obj (Keenan Crane, CC0), 5,856 triangles.
 scenes::Mesh spot_mesh();
 

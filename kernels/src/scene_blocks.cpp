@@ -47,7 +47,20 @@ std::vector<std::size_t> morton_order(const std::vector<Bounds>& bounds) {
 Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent) {
   // groups of primitives: runs of 16 in Morton order, or Embree's SAH leaves
   std::vector<std::vector<std::size_t>> groups;
-  if (grouping == Grouping::sah) {
+  if (grouping == Grouping::sah && P.uses_key) {
+    // one builder run per key, so that every leaf holds one key and fills its block
+    std::vector<std::vector<std::size_t>> by_key(256);
+    for (std::size_t p = 0; p < bounds.size(); ++p) by_key[static_cast<std::uint8_t>(P.key[p])].push_back(p);
+    for (const auto& members : by_key) {
+      if (members.empty()) continue;
+      std::vector<Bounds> sub(members.size());
+      for (std::size_t i = 0; i < members.size(); ++i) sub[i] = bounds[members[i]];
+      for (auto& leaf : sah_leaves(sub)) {
+        for (std::size_t& p : leaf) p = members[p];
+        groups.push_back(std::move(leaf));
+      }
+    }
+  } else if (grouping == Grouping::sah) {
     groups = sah_leaves(bounds);
   } else {
     const std::vector<std::size_t> morton = morton_order(bounds);

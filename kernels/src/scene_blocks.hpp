@@ -25,7 +25,8 @@ inline constexpr float box_pad = 0x1p-18f;
 // the scene's largest |coordinate|.
 //   Morton (Model::blocks): primitives sorted by the Morton code of their bounds' centres
 //   (10 bits per axis over the scene's box), cut into runs of 16.
-//   SAH (Model::embree): each leaf of Embree's SAH builder (sah_leaves) is a block.
+//   SAH (Model::embree): each leaf of Embree's SAH builder (sah_leaves) is a block; for
+//   the tests that group by key, one builder run per key.
 // The tests that group primitives by key fill one open block per key, in that order,
 // so blocks stay full and coherent.
 enum class Grouping { morton, sah };

@@ -74,16 +74,15 @@ struct BlockTracer {
     if constexpr (AnyHit) {
       emit_occluded(job, i, any);
     } else if (best_t == simd::inf) {
-      emit_miss(job, i);  // no lane ever hit: nothing to reduce
+      emit_miss(job, i);  // no lane ever hit (every hit has a finite t): nothing to reduce
     } else {
       const auto s = best.spill();
       std::size_t w = W;
       for (std::size_t j = 0; j < W; ++j)
         if (s.prim[j] >= 0 && (w == W || s.t[j] < s.t[w] || (s.t[j] == s.t[w] && s.prim[j] < s.prim[w]))) w = j;
-      if (w == W) emit_miss(job, i);
-      else
-        emit_hit(job, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
-                  Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
+      // some lane hit, so w < W
+      emit_hit(job, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
+               Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
     }
   }
 };
@@ -100,21 +99,24 @@ simd::RayLanes<Arch> broadcast_ray(const RayView& r, std::size_t i) {
   return ray;
 }
 
+// Each valid ray of the job, one at a time ("packets" of width 1, bucketed by axis for
+// the tests that need it): per_ray(i, key). Invalid rays get their miss written.
+template <class Method, bool AnyHit, class PerRay>
+void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
+  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, miss_writer<AnyHit>(job),
+                             [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
+}
+
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
 
 template <class Method, bool Cull, bool AnyHit, class Arch>
 POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
   const Prepared& P = *job.prims;
   const Blocks& B = P.blocks();
-  const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) emit_occluded(job, i, false);
-    else emit_miss(job, i);
-  };
-  // one ray at a time: a "packet" of width 1, broadcast
-  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
-    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, idx[0]), key);
+  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
+    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, i), key);
     for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
-    tracer.write(job, idx[0]);
+    tracer.write(job, i);
   });
 }
 
@@ -125,19 +127,12 @@ POLYHIT_FLATTEN void run_leaf_lanes(const Job& job) {
   const Prepared& P = *job.prims;
   const Blocks& B = P.index_blocks();
   const auto lo = static_cast<std::int32_t>(job.first), hi = static_cast<std::int32_t>(job.last);
-  const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) emit_occluded(job, i, false);
-    else emit_miss(job, i);
-  };
-  if (job.first >= job.last) {
-    for (std::size_t i = 0; i < job.rays.count; ++i) on_invalid(i);
-    return;
-  }
-  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid, [&](const std::uint32_t* idx, std::size_t, int key) {
-    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, idx[0]), key);
-    const std::size_t end = (job.last - 1) / block_lanes;
-    for (std::size_t b = job.first / block_lanes; b <= end && !tracer.any; ++b) tracer.test_block(b, lo, hi);
-    tracer.write(job, idx[0]);
+  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
+    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, i), key);
+    // the blocks that hold [first, last); none for an empty range
+    for (std::size_t b = job.first / block_lanes; b * block_lanes < job.last && !tracer.any; ++b)
+      tracer.test_block(b, lo, hi);
+    tracer.write(job, i);
   });
 }
 

@@ -94,6 +94,15 @@ inline void emit_occluded(const Job& job, std::size_t i, bool hit) {
 
 }  // namespace
 
+// What a ray that hits nothing gets written (an invalid ray, say: ray_is_valid is false).
+template <bool AnyHit>
+auto miss_writer(const Job& job) {
+  return [&job](std::size_t i) {
+    if constexpr (AnyHit) emit_occluded(job, i, false);
+    else emit_miss(job, i);
+  };
+}
+
 // W rays gathered into aligned lanes. Lanes past `n` repeat ray 0 and are not valid.
 template <class Arch>
 struct RayPacket {
@@ -296,10 +305,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   constexpr std::size_t pending_max = 256;
   std::uint32_t pending[pending_max + W];
   std::size_t pending_count = 0;
-  const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) emit_occluded(job, i, false);
-    else emit_miss(job, i);
-  };
+  const auto on_invalid = miss_writer<AnyHit>(job);
   const auto flush = [&] {
     for_each_packet<Method, W>(r, pending, pending_count, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
       RayPacket<Arch> bucket;

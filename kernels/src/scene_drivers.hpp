@@ -129,16 +129,6 @@ typename lanes<Arch>::M first_lanes(std::size_t n) {
   return LanePrims<Arch>::int_less(simd::load_int_lanes<Arch>(iota), I(static_cast<std::int32_t>(n)));
 }
 
-template <class Method, bool Cull, bool AnyHit, class Arch, class PerRay>
-void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
-  const auto on_invalid = [&](std::size_t i) {
-    if constexpr (AnyHit) emit_occluded(job, i, false);
-    else emit_miss(job, i);
-  };
-  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, on_invalid,
-                             [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
-}
-
 // ---- Model::blocks: a flat list of block boxes, W at a time ----
 
 template <class Method, bool Cull, bool AnyHit, class Arch>
@@ -165,7 +155,7 @@ void trace_box_list(const Job& job, std::size_t i, BlockTracer<Method, Cull, Any
 
 template <class Method, bool Cull, bool AnyHit, class Arch>
 POLYHIT_FLATTEN void run_blocks(const Job& job) {
-  for_each_valid_ray<Method, Cull, AnyHit, Arch>(job, [&](std::size_t i, int key) {
+  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
     BlockTracer<Method, Cull, AnyHit, Arch> tracer(*job.prims, *job.spatial, broadcast_ray<Arch>(job.rays, i), key);
     trace_box_list(job, i, tracer);
     tracer.write(job, i);
@@ -206,7 +196,7 @@ template <class Method, bool Cull, bool AnyHit, class Arch>
 POLYHIT_FLATTEN void run_embree(const Job& job) {
   const RayView& r = job.rays;
   const float origin_limit = bvh_origin_limit * job.extent;
-  for_each_valid_ray<Method, Cull, AnyHit, Arch>(job, [&](std::size_t i, int key) {
+  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
     EmbreeLeaf<Method, Cull, AnyHit, Arch> leaf{job, i, key, depth_margin<Method>(r, i, job.extent), std::nullopt};
     if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit) {
       trace_box_list(job, i, leaf.get());  // beyond what the BVH's pad covers (embree_bvh.hpp)
@@ -219,8 +209,7 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
                 depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, AnyHit);
     }
     if (leaf.tracer) leaf.tracer->write(job, i);
-    else if constexpr (AnyHit) emit_occluded(job, i, false);
-    else emit_miss(job, i);
+    else miss_writer<AnyHit>(job)(i);  // no leaf reached
   });
 }
 

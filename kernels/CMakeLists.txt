@@ -4,6 +4,7 @@ add_library(polyhit_kernels STATIC
   src/convexity.cpp
   src/dispatch.cpp
   src/embree_bvh.cpp
+  src/faces.cpp
   src/isa.cpp
   src/polygon_soup.cpp
   src/prepared.cpp

@@ -11,6 +11,7 @@
 #include "polyhit/polygon/winding.hpp"
 #include "polyhit/polygon/winding_angle.hpp"
 #include "convexity.hpp"
+#include "faces.hpp"
 #include "newell.hpp"
 #include "polyhit/triangulate.hpp"
 #include "scene_blocks.hpp"
@@ -70,28 +71,9 @@ std::size_t bytes_of(const PolygonSoup& soup) {
 PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
                          std::span<const std::uint32_t> indices, float planarity_tolerance, NonPlanar nonplanar)
     : cache_(std::make_unique<detail::SoupCache>()) {
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    const Vec3& p = positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error("vertex " + std::to_string(v) + ": coordinate is not finite");
-  }
-  if (offsets.empty() || offsets[0] != 0) throw Error("offsets must start with 0");
-  if (offsets.back() != indices.size())
-    throw Error("offsets end at " + std::to_string(offsets.back()) + " but there are " +
-                std::to_string(indices.size()) + " indices");
+  detail::check_finite(positions);
+  vertices_ = detail::gather_faces(positions, offsets, indices);
   offsets_.assign(offsets.begin(), offsets.end());
-  vertices_.reserve(indices.size());
-  for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
-    if (offsets[f + 1] < offsets[f]) throw Error(face_name(f) + ": offsets decrease");
-    const std::size_t n = offsets[f + 1] - offsets[f];
-    if (n < 3) throw Error(face_name(f) + ": has " + std::to_string(n) + " vertices; a polygon needs at least 3");
-    for (std::size_t i = offsets[f]; i < offsets[f + 1]; ++i) {
-      if (indices[i] >= positions.size())
-        throw Error(face_name(f) + ": vertex index " + std::to_string(indices[i]) + " is out of range (the soup has " +
-                    std::to_string(positions.size()) + " positions)");
-      vertices_.push_back(positions[indices[i]]);
-    }
-  }
 
   // The plane of polygon `poly` (face f), into planes_; false when it is off its plane
   // and `refuse` is off, else the Error naming the face and vertex.
@@ -152,10 +134,7 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     pl.counter_clockwise = component(pl.normal, pl.axis) >= 0.f;
     pl.convex = projected_convex(poly, pl.axis);
     planes_.push_back(pl);
-    detail::Bounds b{{HUGE_VALF, HUGE_VALF, HUGE_VALF}, {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF}};
-    for (const Vec3& v : poly)
-      for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], component(v, a)), b.hi[a] = std::max(b.hi[a], component(v, a));
-    cache_->bounds.push_back(b);
+    cache_->bounds.push_back(detail::bounds_of(poly));
     return true;
   };
   std::vector<std::size_t> off_plane;

@@ -44,6 +44,13 @@ std::vector<std::size_t> morton_order(const std::vector<Bounds>& bounds) {
 
 }  // namespace
 
+Bounds bounds_of(std::span<const Vec3> points) {
+  Bounds b{{HUGE_VALF, HUGE_VALF, HUGE_VALF}, {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF}};
+  for (const Vec3& v : points)
+    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], component(v, a)), b.hi[a] = std::max(b.hi[a], component(v, a));
+  return b;
+}
+
 Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent) {
   // groups of primitives: runs of 16 in Morton order, or Embree's SAH leaves
   std::vector<std::vector<std::size_t>> groups;

@@ -5,8 +5,10 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <vector>
 
+#include "polyhit/types.hpp"
 #include "prepared.hpp"
 
 namespace polyhit::detail {
@@ -15,6 +17,7 @@ namespace polyhit::detail {
 struct Bounds {
   float lo[3], hi[3];
 };
+Bounds bounds_of(std::span<const Vec3> points);
 
 // Boxes are padded by this fraction of their largest |coordinate| (64 float ulps, which
 // covers the rounding of every test's inside decision away from the exact primitive),

@@ -8,6 +8,7 @@
 #include "polyhit/triangle/halfspace.hpp"
 #include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
+#include "faces.hpp"
 #include "polyhit/triangulate.hpp"
 #include "scene_blocks.hpp"
 
@@ -49,19 +50,9 @@ std::size_t bytes_of() {
 
 }  // namespace
 
-namespace {
-void check_finite(std::span<const Vec3> positions) {
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    const Vec3& p = positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error("vertex " + std::to_string(v) + ": coordinate is not finite");
-  }
-}
-}  // namespace
-
 TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> indices)
     : cache_(std::make_unique<detail::SoupCache>()) {
-  check_finite(positions);
+  detail::check_finite(positions);
   if (indices.size() % 3 != 0)
     throw Error("index count " + std::to_string(indices.size()) + " is not a multiple of 3");
   corners_.resize(indices.size() / 3);
@@ -79,26 +70,13 @@ TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std:
 TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std::uint32_t> offsets,
                            std::span<const std::uint32_t> indices)
     : cache_(std::make_unique<detail::SoupCache>()) {
-  check_finite(positions);
-  if (offsets.empty() || offsets[0] != 0) throw Error("offsets must start with 0");
-  if (offsets.back() != indices.size())
-    throw Error("offsets end at " + std::to_string(offsets.back()) + " but there are " +
-                std::to_string(indices.size()) + " indices");
-  std::vector<Vec3> face;
+  detail::check_finite(positions);
+  const std::vector<Vec3> vertices = detail::gather_faces(positions, offsets, indices);
   for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
-    const std::string name = "face " + std::to_string(f);
-    if (offsets[f + 1] < offsets[f]) throw Error(name + ": offsets decrease");
-    face.clear();
-    for (std::size_t i = offsets[f]; i < offsets[f + 1]; ++i) {
-      if (indices[i] >= positions.size())
-        throw Error(name + ": vertex index " + std::to_string(indices[i]) + " is out of range (the soup has " +
-                    std::to_string(positions.size()) + " positions)");
-      face.push_back(positions[indices[i]]);
-    }
-    if (face.size() < 3)
-      throw Error(name + ": has " + std::to_string(face.size()) + " vertices; a polygon needs at least 3");
+    const std::span<const Vec3> face(vertices.data() + offsets[f], offsets[f + 1] - offsets[f]);
     const auto tris = triangulate(face);
-    if (tris.empty()) throw Error(name + ": its edges cross, so it has no triangulation (use a polygon test)");
+    if (tris.empty())
+      throw Error("face " + std::to_string(f) + ": its edges cross, so it has no triangulation (use a polygon test)");
     for (std::uint32_t k = 0; k < tris.size(); ++k) {
       corners_.push_back({face[tris[k][0]], face[tris[k][1]], face[tris[k][2]]});
       face_of_.push_back(static_cast<std::uint32_t>(f));
@@ -109,13 +87,8 @@ TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std:
 }
 
 void TriangleSoup::finish() {
-  cache_->bounds.resize(corners_.size());
-  for (std::size_t t = 0; t < corners_.size(); ++t)
-    for (int a = 0; a < 3; ++a) {
-      const float x = component(corners_[t][0], a), y = component(corners_[t][1], a), z = component(corners_[t][2], a);
-      cache_->bounds[t].lo[a] = std::min({x, y, z});
-      cache_->bounds[t].hi[a] = std::max({x, y, z});
-    }
+  cache_->bounds.reserve(corners_.size());
+  for (const auto& corners : corners_) cache_->bounds.push_back(detail::bounds_of(corners));
 }
 
 TriangleSoup::~TriangleSoup() = default;

@@ -188,6 +188,15 @@ def best_polyhit(bench, test, wl, k):
     return max(found) if found else (None, None)
 
 
+def mark_crossover(ax, k, bottom, label):
+    """A dashed red line at K = k, if there is one, with `label` up it from bottom()
+    (called only then: with no crossover there may be no data to take it from)."""
+    if not k:
+        return
+    ax.axvline(k, color="tab:red", ls="--")
+    ax.text(k, bottom(), f"  {label}", color="tab:red", fontsize=8, rotation=90, va="bottom")
+
+
 def throughput_vs_k(bench, out, title_tail):
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
     crossover = {}
@@ -203,10 +212,7 @@ def throughput_vs_k(bench, out, title_tail):
         ax.plot(KS, ys, marker="*", ms=10, color="black", lw=2, label="Embree default (fastest API)")
         cross = next((k for k, y in zip(KS, ys) if y and y > best_ours.get(k, 0)), None)
         crossover[wl] = cross
-        if cross:
-            ax.axvline(cross, color="tab:red", ls="--")
-            ax.text(cross, min(v for v in ys if v), f"  Embree's BVH wins from K = {cross}",
-                    color="tab:red", fontsize=8, rotation=90, va="bottom")
+        mark_crossover(ax, cross, lambda: min(v for v in ys if v), f"Embree's BVH wins from K = {cross}")
         ax.set_xscale("log", base=2)
         ax.set_yscale("log")
         ax.set_xticks(KS, [str(k) for k in KS])
@@ -254,10 +260,8 @@ def models_vs_k(bench, out, title_tail, tail="hit-heavy/incoherent"):
         cross = next((k for k in MODEL_KS if k in series["embree"] and k in series["soup"]
                       and series["embree"][k] > series["soup"][k]), None)
         crossover[test] = cross
-        if cross:
-            ax.axvline(cross, color="tab:red", ls="--")
-            ax.text(cross, min(min(v.values()) for v in series.values() if v), f"  embree model beats the soup from K = {cross}",
-                    color="tab:red", fontsize=8, rotation=90, va="bottom")
+        mark_crossover(ax, cross, lambda: min(min(v.values()) for v in series.values() if v),
+                       f"embree model beats the soup from K = {cross}")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("K, triangles in the scene")

@@ -52,11 +52,7 @@ TEST_P(IsaIdentity, TriangleTestsMatchScalarBitForBit) {
   scenes::Rng rng(1);
   // a random soup plus a jittered grid, so that rays meet shared edges and vertices
   scenes::Mesh m = scenes::random_triangles(12, rng);
-  const scenes::Mesh g = scenes::grid(2, 2, {-0.5f, -0.5f, 0.1f}, 0.3f, rng);
-  const auto base = static_cast<std::uint32_t>(m.positions.size());
-  m.positions.insert(m.positions.end(), g.positions.begin(), g.positions.end());
-  for (std::size_t f = 0; f < g.faces(); ++f)
-    m.add_face({base + g.indices[3 * f], base + g.indices[3 * f + 1], base + g.indices[3 * f + 2]});
+  m.append(scenes::grid(2, 2, {-0.5f, -0.5f, 0.1f}, 0.3f, rng));
   const TriangleSoup soup(m.positions, m.indices);
   const scenes::RaySet rays = workload(m, 2);
   for (TriangleTest t : all_triangle_tests) compare(soup, rays, t);
@@ -74,14 +70,7 @@ TEST_P(IsaIdentity, PolygonTestsMatchScalarBitForBit) {
 TEST_P(IsaIdentity, ConcaveAndSelfIntersectingPolygonsMatchScalarBitForBit) {
   scenes::Rng rng(5);
   scenes::Mesh m = scenes::star_polygons(3, 4, rng);
-  const scenes::Mesh s = scenes::self_intersecting_polygons(3, 6, rng);
-  const auto base = static_cast<std::uint32_t>(m.positions.size());
-  m.positions.insert(m.positions.end(), s.positions.begin(), s.positions.end());
-  for (std::size_t f = 0; f < s.faces(); ++f) {
-    std::vector<std::uint32_t> face;
-    for (std::uint32_t i = s.offsets[f]; i < s.offsets[f + 1]; ++i) face.push_back(base + s.indices[i]);
-    m.add_face(face);
-  }
+  m.append(scenes::self_intersecting_polygons(3, 6, rng));
   const PolygonSoup soup(m.positions, m.offsets, m.indices);
   const scenes::RaySet rays = workload(m, 6);
   for (PolygonTest t : {PolygonTest::winding_angle, PolygonTest::winding, PolygonTest::crossing})

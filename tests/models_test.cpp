@@ -15,13 +15,7 @@ namespace polyhit::testing {
 namespace {
 
 scenes::Mesh join(scenes::Mesh a, const scenes::Mesh& b) {
-  const auto base = static_cast<std::uint32_t>(a.positions.size());
-  a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
-  for (std::size_t f = 0; f < b.faces(); ++f) {
-    std::vector<std::uint32_t> face;
-    for (std::uint32_t i = b.offsets[f]; i < b.offsets[f + 1]; ++i) face.push_back(base + b.indices[i]);
-    a.add_face(face);
-  }
+  a.append(b);
   return a;
 }
 
@@ -34,10 +28,8 @@ scenes::RaySet workload(const scenes::Mesh& m, std::size_t n, std::uint64_t seed
   rays.append(scenes::rays_at(scenes::vertex_points(m, n / 4, rng), rng));
   rays.append(scenes::invalid_rays(100, rng));
   std::uniform_real_distribution<float> unit(0.f, 1.f);
-  const std::size_t base = rays.size();
   for (std::size_t i = 0; i < n / 2; ++i)
     rays.add(rays.origin(i), rays.direction(i), -4.f * unit(rng), 4.f * unit(rng));
-  (void)base;
   return rays;
 }
 

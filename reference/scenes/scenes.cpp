@@ -42,6 +42,15 @@ void Mesh::add_face(const std::vector<std::uint32_t>& f) {
   indices.insert(indices.end(), f.begin(), f.end());
   offsets.push_back(static_cast<std::uint32_t>(indices.size()));
 }
+void Mesh::append(const Mesh& o) {
+  const auto base = static_cast<std::uint32_t>(positions.size());
+  positions.insert(positions.end(), o.positions.begin(), o.positions.end());
+  for (std::size_t f = 0; f < o.faces(); ++f) {
+    std::vector<std::uint32_t> face;
+    for (std::uint32_t i = o.offsets[f]; i < o.offsets[f + 1]; ++i) face.push_back(base + o.indices[i]);
+    add_face(face);
+  }
+}
 std::vector<Vec3> Mesh::face(std::size_t f) const {
   std::vector<Vec3> out;
   for (std::uint32_t i = offsets[f]; i < offsets[f + 1]; ++i) out.push_back(positions[indices[i]]);

@@ -21,6 +21,7 @@ struct Mesh {
   void add_face(std::initializer_list<std::uint32_t> f);
   void add_face(const std::vector<std::uint32_t>& f);
   std::vector<Vec3> face(std::size_t f) const;
+  void append(const Mesh& other);  // other's faces after these, with their own vertices
 };
 
 struct RaySet {

@@ -30,21 +30,17 @@ Isa kernel_isa(Isa requested) {
   return resolve_isa(requested);
 }
 
+// The blocks of a model: Morton runs for Model::blocks, SAH leaves for Model::embree.
 template <class Soup, class Test>
-const detail::SceneModels::Spatial& spatial_model(const Soup& soup, Test test) {
+const detail::SceneModels::Spatial& spatial_model(const Soup& soup, Test test, Model model) {
   detail::SoupCache& cache = soup.cache();
-  return cache.models.spatial_of(static_cast<int>(test), soup.prepared(test), cache.bounds);
-}
-
-template <class Soup, class Test>
-const detail::SceneModels::Spatial& leaves_model(const Soup& soup, Test test) {
-  detail::SoupCache& cache = soup.cache();
-  return cache.models.leaves_of(static_cast<int>(test), soup.prepared(test), cache.bounds);
+  const auto grouping = model == Model::embree ? detail::Grouping::sah : detail::Grouping::morton;
+  return cache.models.spatial_of(grouping, static_cast<int>(test), soup.prepared(test), cache.bounds);
 }
 
 template <class Soup, class Test>
 const detail::EmbreeBvh& bvh_model(const Soup& soup, Test test) {
-  return soup.cache().models.bvh_of(static_cast<int>(test), leaves_model(soup, test));
+  return soup.cache().models.bvh_of(static_cast<int>(test), spatial_model(soup, test, Model::embree));
 }
 
 template <class Soup, class Test>
@@ -55,9 +51,8 @@ std::size_t model_bytes(const Soup& soup, Test test, Model model) {
     if constexpr (std::is_same_v<Test, TriangleTest>) return bytes_per_primitive(test);
     else return bytes_per_primitive(soup, test);
   }
-  const std::size_t bytes = model == Model::embree
-                                ? leaves_model(soup, test).blocks.bytes() + detail::bvh_bytes(bvh_model(soup, test))
-                                : spatial_model(soup, test).blocks.bytes();
+  std::size_t bytes = spatial_model(soup, test, model).blocks.bytes();
+  if (model == Model::embree) bytes += detail::bvh_bytes(bvh_model(soup, test));
   return (bytes + soup.size() / 2) / soup.size();
 }
 
@@ -99,7 +94,7 @@ void submit(const Soup& soup, detail::PrimKind kind, const RayView& rays, const 
                   leaf.active ? leaf.first + leaf.count : soup.size(),
                   leaf.active};
   if (model != Model::soup) {
-    const auto& spatial = model == Model::embree ? leaves_model(soup, options.test) : spatial_model(soup, options.test);
+    const auto& spatial = spatial_model(soup, options.test, model);
     job.spatial = &spatial.blocks;
     job.extent = spatial.extent;
     job.model = detail::SceneModel::blocks;

@@ -117,16 +117,12 @@ Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grou
   return out;
 }
 
-const SceneModels::Spatial& SceneModels::spatial_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds) {
-  std::call_once(spatial_once[slot],
-                 [&] { spatial[slot].blocks = spatial_blocks(P, bounds, Grouping::morton, spatial[slot].extent); });
-  return spatial[slot];
-}
-
-const SceneModels::Spatial& SceneModels::leaves_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds) {
-  std::call_once(leaves_once[slot],
-                 [&] { leaves[slot].blocks = spatial_blocks(P, bounds, Grouping::sah, leaves[slot].extent); });
-  return leaves[slot];
+const SceneModels::Spatial& SceneModels::spatial_of(Grouping grouping, int slot, const Prepared& P,
+                                                    const std::vector<Bounds>& bounds) {
+  Spatial& out = spatial[static_cast<int>(grouping)][slot];
+  std::call_once(spatial_once[static_cast<int>(grouping)][slot],
+                 [&] { out.blocks = spatial_blocks(P, bounds, grouping, out.extent); });
+  return out;
 }
 
 const EmbreeBvh& SceneModels::bvh_of(int slot, const Spatial& S) {

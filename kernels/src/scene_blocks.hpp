@@ -47,14 +47,13 @@ struct SceneModels {
     Blocks blocks;
     float extent = 0.f;  // the scene's largest |coordinate|
   };
-  std::once_flag spatial_once[max_tests], leaves_once[max_tests], bvh_once[max_tests];
-  Spatial spatial[max_tests];  // Model::blocks (Morton)
-  Spatial leaves[max_tests];   // Model::embree (SAH leaves)
+  // by Grouping: morton for Model::blocks, sah for Model::embree
+  std::once_flag spatial_once[2][max_tests], bvh_once[max_tests];
+  Spatial spatial[2][max_tests];
   std::unique_ptr<EmbreeBvh, BvhDeleter> bvh[max_tests];
 
-  const Spatial& spatial_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds);
-  const Spatial& leaves_of(int slot, const Prepared& P, const std::vector<Bounds>& bounds);
-  const EmbreeBvh& bvh_of(int slot, const Spatial& leaves);
+  const Spatial& spatial_of(Grouping grouping, int slot, const Prepared& P, const std::vector<Bounds>& bounds);
+  const EmbreeBvh& bvh_of(int slot, const Spatial& sah);
 };
 
 // Per-soup cache: the prepared tests, filled once per test, the primitives' bounds

@@ -12,9 +12,8 @@ void add_fuzz(CLI::App& app) {
   cmd->add_option("--prims", a->prims, "triangles or polygons")->check(CLI::IsMember({"triangles", "polygons"}));
   cmd->add_option("--test", a->test, "A test name, or all");
   cmd->add_option("--isa", a->isa, "scalar, sse4_2, avx2, avx512, best, or all (the ones this CPU has)");
-  cmd->add_option("--model", a->model,
-                  "The scene model whose answers are judged: auto, soup, blocks or embree; the others must match it bit for bit")
-      ->check(CLI::IsMember({"auto", "soup", "blocks", "embree"}));
+  add_model_option(cmd, a->model,
+                   "The scene model whose answers are judged: auto, soup, blocks or embree; the others must match it bit for bit");
   cmd->add_option("--workload", a->workload,
                   "uniform, hit-heavy, miss-heavy, edge, vertex, grazing, far, degenerate, invalid "
                   "(polygons also: concave, self-intersecting), or all");

@@ -16,9 +16,8 @@ void add_sweep(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Seed of the scenes and rays");
   cmd->add_option("--threads", a->threads, "Threads (default: every core)");
   cmd->add_option("--isa", a->isa, "scalar, sse4_2, avx2, avx512, best, or all (the ones this CPU has)");
-  cmd->add_option("--model", a->model,
-                  "The scene model whose answers are judged: auto, soup, blocks or embree; the others must match it bit for bit")
-      ->check(CLI::IsMember({"auto", "soup", "blocks", "embree"}));
+  add_model_option(cmd, a->model,
+                   "The scene model whose answers are judged: auto, soup, blocks or embree; the others must match it bit for bit");
   cmd->add_option("--json", a->json, "Write one record per sweep point, test and ISA as JSON");
   cmd->add_option("--repro", a->repro,
                   "Write a reproducer (for polyhit fuzz --replay) for every ray a test gets wrong away from the boundary");

@@ -114,9 +114,8 @@ void add_trace(CLI::App& app) {
   cmd->add_option("--nonplanar", args->nonplanar,
                   "Polygon tests: refuse a face off its plane (the default) or split it into triangles")
       ->check(CLI::IsMember({"refuse", "split"}));
-  cmd->add_option("--model", args->model,
-                  "Scene model: auto (by primitive count), soup, blocks or embree; every model gives the same answers")
-      ->check(CLI::IsMember({"auto", "soup", "blocks", "embree"}));
+  add_model_option(cmd, args->model,
+                   "Scene model: auto (by primitive count), soup, blocks or embree; every model gives the same answers");
   cmd->add_option("--isa", args->isa, "scalar, sse4_2, avx2, avx512 or best");
   cmd->add_option("--out", args->out, "Output CSV: ray,hit,prim,t,u,v (t, u, v as hex floats)")->required();
   cmd->callback([args] { trace(*args); });

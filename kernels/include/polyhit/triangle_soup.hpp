@@ -55,7 +55,7 @@ class TriangleSoup {
   detail::SoupCache& cache() const { return *cache_; }    // internal
 
  private:
-  void finish();  // checks the corners and computes their bounds
+  void finish();  // the corners' bounds, for the scene models
 
   std::vector<std::array<Vec3, 3>> corners_;
   std::vector<std::uint32_t> face_of_, fan_of_;  // from faces only

@@ -1,10 +1,14 @@
 # polyhit::kernels: the static library.
 
 add_library(polyhit_kernels STATIC
+  src/all_hits.cpp
+  src/closed_mesh.cpp
   src/convexity.cpp
   src/dispatch.cpp
   src/embree_bvh.cpp
+  src/exact_side.cpp
   src/faces.cpp
+  src/inside.cpp
   src/isa.cpp
   src/polygon_soup.cpp
   src/prepared.cpp
@@ -22,7 +26,8 @@ target_include_directories(polyhit_kernels
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Embree builds and traverses the BVH of Model::embree; it stays private (no Embree type
 # in a public header), so consumers link it but never include it.
-target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> embree PUBLIC Threads::Threads)
+# GMP decides the rare exact signs the double filter of point-in-mesh cannot (exact_side.cpp).
+target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> embree gmpxx gmp PUBLIC Threads::Threads)
 # Bit-identical results on every ISA: no contraction of a*b+c into an FMA anywhere.
 target_compile_options(polyhit_kernels PRIVATE -ffp-contract=off -Wall -Wextra)
 

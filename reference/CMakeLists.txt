@@ -14,7 +14,7 @@ add_library(polyhit_embree STATIC embree/embree_scene.cpp)
 target_include_directories(polyhit_embree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_embree PUBLIC polyhit_scenes PRIVATE embree)
 
-add_library(polyhit_exact STATIC exact/oracle.cpp)
+add_library(polyhit_exact STATIC exact/oracle.cpp exact/side_of_mesh.cpp)
 target_include_directories(polyhit_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_exact PUBLIC polyhit::kernels PRIVATE CGAL::CGAL)
 

@@ -33,6 +33,11 @@ polyhit_test(threads_test)
 polyhit_test(oracle_margin_test)
 target_link_libraries(oracle_margin_test PRIVATE polyhit_exact)
 target_link_libraries(threads_test PRIVATE polyhit_scenes)
+foreach(t all_hits_test inside_test)
+  polyhit_test(${t})
+  target_link_libraries(${t} PRIVATE polyhit_exact polyhit_io)
+  target_compile_definitions(${t} PRIVATE POLYHIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
 
 # The CLI: golden files and every error case. The goldens were worked by hand: the rays
 # meet the triangles (0,0,0),(1,0,0),(0,1,0) and the one below it at t = 1 exactly, with

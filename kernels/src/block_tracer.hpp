@@ -10,8 +10,48 @@
 
 namespace polyhit::detail {
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
+// Ray i of the job, broadcast to every lane, with the clamped tnear and tfar.
+template <class Arch>
+simd::RayLanes<Arch> broadcast_ray(const RayView& r, std::size_t i) {
+  using F = typename lanes<Arch>::F;
+  simd::RayLanes<Arch> ray;
+  ray.o[0] = F(r.org_x[i]), ray.o[1] = F(r.org_y[i]), ray.o[2] = F(r.org_z[i]);
+  ray.d[0] = F(r.dir_x[i]), ray.d[1] = F(r.dir_y[i]), ray.d[2] = F(r.dir_z[i]);
+  ray.tnear = F(clamp_tnear(r.tnear[i]));
+  ray.tfar = F(clamp_tfar(r.tfar[i]));
+  return ray;
+}
+
+// Block b's primitives of index in [lo, hi), W lanes at a time: on_group(pid, real, prim,
+// key) for each group of lanes holding one, until it returns true.
+template <class Arch, class OnGroup>
+void for_each_lane_group(const Prepared& P, const Blocks& B, std::size_t b, std::int32_t lo, std::int32_t hi,
+                         OnGroup&& on_group) {
+  using I = typename lanes<Arch>::I;
+  constexpr std::size_t W = lanes<Arch>::width;
+  const Blocks::Block& block = B.blocks[b];
+  for (std::size_t sub = 0; sub < static_cast<std::size_t>(block_lanes); sub += W) {
+    const I pid = simd::load_int_lanes<Arch>(B.prim.data() + b * block_lanes + sub);
+    const I counts = simd::load_int_lanes<Arch>(B.count.data() + b * block_lanes + sub);
+    const auto real = LanePrims<Arch>::int_less(I(lo - 1), pid) & LanePrims<Arch>::int_less(pid, I(hi));
+    if (simd::none(LanePrims<Arch>::int_less(I(-1), pid))) return;  // the rest of the block is padding
+    if (simd::none(real)) continue;
+    // triangles have no slots: no pointer arithmetic on the empty array's null data()
+    const float* slots = B.slots.empty() ? nullptr : B.slots.data() + block.slots + sub;
+    const LanePrims<Arch> prim{B.head.data() + block.head + sub, slots, P.slot_floats, block.max_count, counts};
+    if (on_group(pid, real, prim, block.key)) return;
+  }
+}
+
+inline constexpr std::int32_t all_prims = std::numeric_limits<std::int32_t>::max();
+
+// The closest hit (or, with AnyHit, whether there is one) of one ray over the blocks it
+// is shown. Each of the drivers below is written over a Tracer: this one, or
+// HitCollector (hit_collector.hpp), which keeps every hit.
+template <class Method_, bool Cull, bool AnyHit, class Arch>
 struct BlockTracer {
+  using Method = Method_;
+  static constexpr bool any_hit = AnyHit;
   using L = lanes<Arch>;
   using F = typename L::F;
   using M = typename L::M;
@@ -23,30 +63,23 @@ struct BlockTracer {
   const Blocks& B;
   RayData rd;
   Best<Arch> best;
-  bool any = false;             // any hit: found one
-  float best_t = simd::inf;     // closest hit: the smallest t over the lanes
+  bool any = false;             // any hit: found one (the drivers then stop)
+  float best_t = simd::inf;     // closest hit: the smallest t over the lanes (the drivers prune by it)
 
-  BlockTracer(const Prepared& P_, const Blocks& B_, const simd::RayLanes<Arch>& ray, int key)
-      : P(P_), B(B_), rd(Method::prepare(ray, key)) {}
+  // Ray i of the job (of ray_axis_key `key`) against the blocks B.
+  BlockTracer(const Job& job, const Blocks& B_, std::size_t i, int key)
+      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)) {}
 
   // Tests block b, its primitives of index in [lo, hi) only; true when it gave a hit (any
   // hit) or a closer one (closest hit).
-  bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = std::numeric_limits<std::int32_t>::max()) {
-    const Blocks::Block& block = B.blocks[b];
+  bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = all_prims) {
     M improved(false);
-    for (std::size_t sub = 0; sub < static_cast<std::size_t>(block_lanes); sub += W) {
-      const I pid = simd::load_int_lanes<Arch>(B.prim.data() + b * block_lanes + sub);
-      const I counts = simd::load_int_lanes<Arch>(B.count.data() + b * block_lanes + sub);
-      const M real = LanePrims<Arch>::int_less(I(lo - 1), pid) & LanePrims<Arch>::int_less(pid, I(hi));
-      if (simd::none(LanePrims<Arch>::int_less(I(-1), pid))) break;  // the rest of the block is padding
-      if (simd::none(real)) continue;
-      // triangles have no slots: no pointer arithmetic on the empty array's null data()
-      const float* slots = B.slots.empty() ? nullptr : B.slots.data() + block.slots + sub;
-      const LanePrims<Arch> prim{B.head.data() + block.head + sub, slots, P.slot_floats, block.max_count, counts};
+    for_each_lane_group<Arch>(P, B, b, lo, hi, [&](I pid, M real, const LanePrims<Arch>& prim, int key) {
       simd::Candidate<Arch> c;
-      const M hit = Method::template test<Cull, Arch>(real, rd, prim, block.key, c);
+      const M hit = Method::template test<Cull, Arch>(real, rd, prim, key, c);
       if constexpr (AnyHit) {
-        if (simd::any(hit)) return any = true;  // early exit
+        if (simd::any(hit)) any = true;
+        return any;  // early exit
       } else {
         // lanes see primitives out of index order, so a tie in t goes to the lower index explicitly
         const M closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
@@ -57,16 +90,18 @@ struct BlockTracer {
         best.prim = simd::select_int(closer, pid, best.prim);
         if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
         improved = improved | closer;
+        return false;
       }
-    }
-    if constexpr (!AnyHit) {
+    });
+    if constexpr (AnyHit) {
+      return any;
+    } else {
       if (simd::none(improved)) return false;
       alignas(64) float t[W];
       simd::store_lanes<Arch>(t, best.t);
       for (std::size_t j = 0; j < W; ++j) best_t = t[j] < best_t ? t[j] : best_t;
       return true;
     }
-    return false;
   }
 
   // Ray i's result: the smallest (t, prim) over the lanes.
@@ -87,34 +122,21 @@ struct BlockTracer {
   }
 };
 
-// Ray i of the job, broadcast to every lane, with the clamped tnear and tfar.
-template <class Arch>
-simd::RayLanes<Arch> broadcast_ray(const RayView& r, std::size_t i) {
-  using F = typename lanes<Arch>::F;
-  simd::RayLanes<Arch> ray;
-  ray.o[0] = F(r.org_x[i]), ray.o[1] = F(r.org_y[i]), ray.o[2] = F(r.org_z[i]);
-  ray.d[0] = F(r.dir_x[i]), ray.d[1] = F(r.dir_y[i]), ray.d[2] = F(r.dir_z[i]);
-  ray.tnear = F(clamp_tnear(r.tnear[i]));
-  ray.tfar = F(clamp_tfar(r.tfar[i]));
-  return ray;
-}
-
 // Each valid ray of the job, one at a time ("packets" of width 1, bucketed by axis for
 // the tests that need it): per_ray(i, key). Invalid rays get their miss written.
-template <class Method, bool AnyHit, class PerRay>
+template <class Tracer, class PerRay>
 void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
-  for_each_packet<Method, 1>(job.rays, nullptr, job.rays.count, miss_writer<AnyHit>(job),
+  for_each_packet<typename Tracer::Method, 1>(job.rays, nullptr, job.rays.count, miss_writer<Tracer::any_hit>(job),
                              [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
 }
 
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Tracer>
 POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
-  const Prepared& P = *job.prims;
-  const Blocks& B = P.blocks();
-  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
-    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, i), key);
+  const Blocks& B = job.prims->blocks();
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+    Tracer tracer(job, B, i, key);
     for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
     tracer.write(job, i);
   });
@@ -122,13 +144,12 @@ POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
 
 // ---- leaf calls: a few rays against a range of primitives, in index-ordered blocks ----
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Tracer>
 POLYHIT_FLATTEN void run_leaf_lanes(const Job& job) {
-  const Prepared& P = *job.prims;
-  const Blocks& B = P.index_blocks();
+  const Blocks& B = job.prims->index_blocks();
   const auto lo = static_cast<std::int32_t>(job.first), hi = static_cast<std::int32_t>(job.last);
-  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
-    BlockTracer<Method, Cull, AnyHit, Arch> tracer(P, B, broadcast_ray<Arch>(job.rays, i), key);
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+    Tracer tracer(job, B, i, key);
     // the blocks that hold [first, last); none for an empty range
     for (std::size_t b = job.first / block_lanes; b * block_lanes < job.last && !tracer.any; ++b)
       tracer.test_block(b, lo, hi);

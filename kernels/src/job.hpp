@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "polyhit/all_hits.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::detail {
@@ -10,6 +11,17 @@ namespace polyhit::detail {
 struct Prepared;
 struct Blocks;
 struct EmbreeBvh;
+
+// Where a job that wants every hit sends them: add() for each hit of ray `ray`, in no
+// particular order, then end_ray(ray) once per ray that reached the kernels. Defined in
+// the generic translation units (never inlined into a per-ISA one).
+struct HitSink {
+  virtual void add(std::size_t ray, const HitRecord& hit) = 0;
+  virtual void end_ray(std::size_t ray) = 0;
+
+ protected:
+  ~HitSink() = default;
+};
 
 // Which scene model runs the job (Model without `automatic`).
 enum class SceneModel { soup, blocks, embree };
@@ -34,6 +46,7 @@ struct Job {
   // and with keep_closer only a hit closer than the caller's is written, no miss.
   std::size_t first = 0, last = 0;
   bool keep_closer = false;
+  HitSink* sink = nullptr;  // all hits (all_hits.hpp), rather than the closest or any
 };
 
 // Run a job with the kernels of one architecture. The per-ISA translation units

@@ -5,106 +5,15 @@
 #include <type_traits>
 #include <vector>
 
-#include "dispatch.hpp"
-#include "embree_bvh.hpp"
-#include "scene_blocks.hpp"
+#include "submit.hpp"
 
 namespace polyhit {
 
 namespace {
 
-void check_rays(const RayView& r) {
-  if (r.count == 0) return;
-  if (!r.org_x || !r.org_y || !r.org_z || !r.dir_x || !r.dir_y || !r.dir_z || !r.tnear || !r.tfar)
-    throw Error("RayView: every array must be non-null when count > 0");
-}
-
-// Isa::best with no POLYHIT_ISA goes through xsimd::dispatch; anything else is forced.
-// The environment is read once: a leaf call per block must not pay for getenv.
-Isa kernel_isa(Isa requested) {
-  static const bool forced = [] {
-    const char* env = std::getenv("POLYHIT_ISA");
-    return env && *env;
-  }();
-  if (requested == Isa::best && !forced) return Isa::best;
-  return resolve_isa(requested);
-}
-
-// The blocks of a model: Morton runs for Model::blocks, SAH leaves for Model::embree.
-template <class Soup, class Test>
-const detail::SceneModels::Spatial& spatial_model(const Soup& soup, Test test, Model model) {
-  detail::SoupCache& cache = soup.cache();
-  const auto grouping = model == Model::embree ? detail::Grouping::sah : detail::Grouping::morton;
-  return cache.models.spatial_of(grouping, static_cast<int>(test), soup.prepared(test), cache.bounds);
-}
-
-template <class Soup, class Test>
-const detail::EmbreeBvh& bvh_model(const Soup& soup, Test test) {
-  return soup.cache().models.bvh_of(static_cast<int>(test), spatial_model(soup, test, Model::embree));
-}
-
-template <class Soup, class Test>
-std::size_t model_bytes(const Soup& soup, Test test, Model model) {
-  model = choose_model(model, soup.size());
-  if (soup.size() == 0) return 0;
-  if (model == Model::soup) {
-    if constexpr (std::is_same_v<Test, TriangleTest>) return bytes_per_primitive(test);
-    else return bytes_per_primitive(soup, test);
-  }
-  std::size_t bytes = spatial_model(soup, test, model).blocks.bytes();
-  if (model == Model::embree) bytes += detail::bvh_bytes(bvh_model(soup, test));
-  return (bytes + soup.size() / 2) / soup.size();
-}
-
-// A leaf call: the range and the keep-closer update (PrimRange overloads); else the whole soup.
-struct Leaf {
-  std::size_t first = 0, count = 0;
-  bool active = false;
-};
-
-template <class Soup, class Test>
-void submit(const Soup& soup, detail::PrimKind kind, const RayView& rays, const HitView* hits, std::uint8_t* occ,
-            const Options<Test>& options, Leaf leaf = {}) {
-  check_rays(rays);
-  const Isa isa = kernel_isa(options.isa);
-  const detail::Prepared& prepared = soup.prepared(options.test);  // may throw (non-convex)
-  // a range in primitive lanes uses the index-ordered blocks, which the tests that group
-  // primitives by key do not have: those run a range in ray packets
-  const int lanes = lane_count(isa == Isa::best ? best_isa() : isa);
-  const Layout layout =
-      leaf.active ? (prepared.uses_key || rays.count >= static_cast<std::size_t>(lanes) ? Layout::ray_packets
-                                                                                         : Layout::primitive_lanes)
-                  : choose_layout(options.layout, rays.count, soup.size(), lanes);
-  // a leaf call is a brute-force query over its range: the caller's BVH is the model
-  const Model model = leaf.active ? Model::soup : choose_model(options.model, soup.size());
-  detail::Job job{kind,
-                  static_cast<int>(options.test),
-                  options.cull_backfaces,
-                  occ != nullptr,
-                  layout == Layout::primitive_lanes,
-                  detail::SceneModel::soup,
-                  &prepared,
-                  nullptr,
-                  0.f,
-                  nullptr,
-                  rays,
-                  hits ? *hits : HitView{},
-                  occ,
-                  leaf.active ? leaf.first : 0,
-                  leaf.active ? leaf.first + leaf.count : soup.size(),
-                  leaf.active};
-  if (model != Model::soup) {
-    const auto& spatial = spatial_model(soup, options.test, model);
-    job.spatial = &spatial.blocks;
-    job.extent = spatial.extent;
-    job.model = detail::SceneModel::blocks;
-    if (model == Model::embree) {
-      job.bvh = &bvh_model(soup, options.test);
-      job.model = detail::SceneModel::embree;
-    }
-  }
-  if (rays.count) detail::run(job, isa);
-}
+using detail::Leaf;
+using detail::submit;
+using detail::model_bytes;
 
 void check_hits(const RayView& rays, const HitView& hits) {
   if (hits.count != rays.count)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "polyhit/types.hpp"
@@ -64,6 +65,9 @@ struct SoupCache {
   Prepared prepared[max_tests];
   std::vector<Bounds> bounds;
   SceneModels models;
+  // inside.hpp's check, made once: empty when the soup is a closed mesh
+  std::once_flag closed_once;
+  std::string open_edge;
 };
 
 }  // namespace polyhit::detail

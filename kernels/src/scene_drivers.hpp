@@ -30,6 +30,7 @@
 #include <optional>
 
 #include "block_tracer.hpp"
+#include "hit_collector.hpp"
 #include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
 #include "embree_bvh.hpp"
@@ -131,8 +132,9 @@ typename lanes<Arch>::M first_lanes(std::size_t n) {
 
 // ---- Model::blocks: a flat list of block boxes, W at a time ----
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
-void trace_box_list(const Job& job, std::size_t i, BlockTracer<Method, Cull, AnyHit, Arch>& tracer) {
+template <class Arch, class Tracer>
+void trace_box_list(const Job& job, std::size_t i, Tracer& tracer) {
+  using Method = typename Tracer::Method;
   constexpr std::size_t W = lanes<Arch>::width;
   const Blocks& S = *job.spatial;
   const std::size_t n = S.blocks.size();
@@ -153,11 +155,11 @@ void trace_box_list(const Job& job, std::size_t i, BlockTracer<Method, Cull, Any
   }
 }
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_blocks(const Job& job) {
-  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
-    BlockTracer<Method, Cull, AnyHit, Arch> tracer(*job.prims, *job.spatial, broadcast_ray<Arch>(job.rays, i), key);
-    trace_box_list(job, i, tracer);
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+    Tracer tracer(job, *job.spatial, i, key);
+    trace_box_list<Arch>(job, i, tracer);
     tracer.write(job, i);
   });
 }
@@ -166,9 +168,9 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
 
 // The per-ray state Embree's callbacks see. The tracer (the kernel's per-ray set-up) is
 // made on the first leaf only: most rays of a miss-heavy batch never reach one.
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Tracer>
 struct EmbreeLeaf {
-  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  using Method = typename Tracer::Method;
   const Job& job;
   std::size_t ray;
   int key;
@@ -176,7 +178,7 @@ struct EmbreeLeaf {
   std::optional<Tracer> tracer;
 
   Tracer& get() {
-    if (!tracer) tracer.emplace(*job.prims, *job.spatial, broadcast_ray<Arch>(job.rays, ray), key);
+    if (!tracer) tracer.emplace(job, *job.spatial, ray, key);
     return *tracer;
   }
 
@@ -184,7 +186,7 @@ struct EmbreeLeaf {
     auto& self = *static_cast<EmbreeLeaf*>(state);
     Tracer& t = self.get();
     if (!t.test_block(block)) return;
-    if constexpr (AnyHit) tfar = -simd::inf;  // Embree's signal: occluded, stop
+    if constexpr (Tracer::any_hit) tfar = -simd::inf;  // Embree's signal: occluded, stop
     else if constexpr (DepthRule<Method>::prunes) {
       const float limit = self.margin.above(t.best_t) - shift;
       tfar = limit < tfar ? limit : tfar;
@@ -192,46 +194,54 @@ struct EmbreeLeaf {
   }
 };
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_embree(const Job& job) {
+  using Method = typename Tracer::Method;
   const RayView& r = job.rays;
   const float origin_limit = bvh_origin_limit * job.extent;
-  for_each_valid_ray<Method, AnyHit>(job, [&](std::size_t i, int key) {
-    EmbreeLeaf<Method, Cull, AnyHit, Arch> leaf{job, i, key, depth_margin<Method>(r, i, job.extent), std::nullopt};
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+    EmbreeLeaf<Tracer> leaf{job, i, key, depth_margin<Method>(r, i, job.extent), std::nullopt};
     if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit) {
-      trace_box_list(job, i, leaf.get());  // beyond what the BVH's pad covers (embree_bvh.hpp)
+      trace_box_list<Arch>(job, i, leaf.get());  // beyond what the BVH's pad covers (embree_bvh.hpp)
     } else {
       const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
       const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
       constexpr bool depth = DepthRule<Method>::prunes;
-      bvh_trace(*job.bvh, &EmbreeLeaf<Method, Cull, AnyHit, Arch>::call, &leaf, org, dir,
+      bvh_trace(*job.bvh, &EmbreeLeaf<Tracer>::call, &leaf, org, dir,
                 depth ? leaf.margin.below(clamp_tnear(r.tnear[i])) : -simd::inf,
-                depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, AnyHit);
+                depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, Tracer::any_hit);
     }
     if (leaf.tracer) leaf.tracer->write(job, i);
-    else miss_writer<AnyHit>(job)(i);  // no leaf reached
+    else miss_writer<Tracer::any_hit>(job)(i);  // no leaf reached
   });
+}
+
+// One tracer through the job's model. The soup's ray packets are the closest/any-hit
+// loop of drivers.hpp; a HitCollector always runs the soup in primitive lanes.
+template <class Arch, class Tracer>
+void run_model(const Job& job) {
+  switch (job.model) {
+    case SceneModel::blocks: return run_blocks<Arch, Tracer>(job);
+    case SceneModel::embree: return run_embree<Arch, Tracer>(job);
+    case SceneModel::soup:
+      if (job.prim_lanes && job.keep_closer) return run_leaf_lanes<Tracer>(job);
+      return run_primitive_lanes<Tracer>(job);
+  }
 }
 
 template <class Method, class Arch>
 void run_method(const Job& job) {
-  const auto pick = [&]<bool Cull, bool AnyHit>() {
-    switch (job.model) {
-      case SceneModel::blocks: return run_blocks<Method, Cull, AnyHit, Arch>(job);
-      case SceneModel::embree: return run_embree<Method, Cull, AnyHit, Arch>(job);
-      case SceneModel::soup:
-        if (job.prim_lanes && job.keep_closer) return run_leaf_lanes<Method, Cull, AnyHit, Arch>(job);
-        if (job.prim_lanes) return run_primitive_lanes<Method, Cull, AnyHit, Arch>(job);
-        return run_ray_packets<Method, Cull, AnyHit, Arch>(job);
-    }
+  const auto pick = [&]<bool Cull>() {
+    if (job.sink) return run_model<Arch, HitCollector<Method, Cull, Arch>>(job);
+    const auto closest_or_any = [&]<bool AnyHit>() {
+      if (job.model == SceneModel::soup && !job.prim_lanes) return run_ray_packets<Method, Cull, AnyHit, Arch>(job);
+      run_model<Arch, BlockTracer<Method, Cull, AnyHit, Arch>>(job);
+    };
+    if (job.any_hit) closest_or_any.template operator()<true>();
+    else closest_or_any.template operator()<false>();
   };
-  if (job.cull) {
-    if (job.any_hit) pick.template operator()<true, true>();
-    else pick.template operator()<true, false>();
-  } else {
-    if (job.any_hit) pick.template operator()<false, true>();
-    else pick.template operator()<false, false>();
-  }
+  if (job.cull) pick.template operator()<true>();
+  else pick.template operator()<false>();
 }
 
 }  // namespace polyhit::detail

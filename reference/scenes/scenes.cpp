@@ -151,6 +151,39 @@ Mesh sphere(int level, Vec3 centre, float radius) {
   return m;
 }
 
+Mesh torus(int nu, int nv, Vec3 centre, float major, float minor) {
+  Mesh m;
+  const float two_pi = 6.28318531f;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const float u = two_pi * static_cast<float>(i) / static_cast<float>(nu);
+      const float v = two_pi * static_cast<float>(j) / static_cast<float>(nv);
+      const float ring = major + minor * std::cos(v);
+      m.positions.push_back(add(centre, {ring * std::cos(u), ring * std::sin(u), minor * std::sin(v)}));
+    }
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      // counter-clockwise seen from outside: u then v
+      m.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.add_face({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
+Mesh box(Vec3 lo, Vec3 hi) {
+  Mesh m;
+  for (int k = 0; k < 8; ++k) m.positions.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+  // corner k has x = bit 0, y = bit 1, z = bit 2; each face counter-clockwise from outside
+  m.add_face({0, 2, 3, 1});  // z = lo
+  m.add_face({4, 5, 7, 6});  // z = hi
+  m.add_face({0, 1, 5, 4});  // y = lo
+  m.add_face({2, 6, 7, 3});  // y = hi
+  m.add_face({0, 4, 6, 2});  // x = lo
+  m.add_face({1, 3, 7, 5});  // x = hi
+  return m;
+}
+
 Mesh random_convex_polygons(std::size_t n, int min_vertices, int max_vertices, Rng& rng, bool well_shaped) {
   Mesh m;
   for (std::size_t p = 0; p < n; ++p) {

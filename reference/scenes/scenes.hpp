@@ -43,6 +43,11 @@ Mesh grid(int nx, int ny, Vec3 offset, float jitter, Rng& rng);
 Mesh fan(int n, Vec3 offset, float radius = 1.f);
 // A subdivided icosahedron: a closed mesh of 20 * 4^level triangles.
 Mesh sphere(int level, Vec3 centre, float radius);
+// A closed torus about the z axis through `centre`: (nu x nv) quads, each split into two
+// triangles, outward normals.
+Mesh torus(int nu, int nv, Vec3 centre, float major, float minor);
+// The box [lo, hi] as 6 quads with outward normals (its faces are exactly axis-aligned).
+Mesh box(Vec3 lo, Vec3 hi);
 
 // ---- polygon scenes ----
 // Vertices at random angles on a random ellipse; with `well_shaped`, at evenly spaced

@@ -3,6 +3,8 @@
 // need xsimd; this header does not.
 #pragma once
 
+#include "polyhit/all_hits.hpp"
+#include "polyhit/inside.hpp"
 #include "polyhit/isa.hpp"
 #include "polyhit/options.hpp"
 #include "polyhit/polygon_soup.hpp"

@@ -1,0 +1,114 @@
+// submit.hpp (internal): from a public query to a Job for the kernels. For the generic
+// translation units that implement the public API (query.cpp, all_hits.cpp, inside.cpp).
+#pragma once
+
+#include <cstdlib>
+#include <string>
+#include <type_traits>
+
+#include "dispatch.hpp"
+#include "embree_bvh.hpp"
+#include "polyhit/options.hpp"
+#include "polyhit/polygon_soup.hpp"
+#include "polyhit/triangle_soup.hpp"
+#include "scene_blocks.hpp"
+
+namespace polyhit::detail {
+
+inline void check_rays(const RayView& r) {
+  if (r.count == 0) return;
+  if (!r.org_x || !r.org_y || !r.org_z || !r.dir_x || !r.dir_y || !r.dir_z || !r.tnear || !r.tfar)
+    throw Error("RayView: every array must be non-null when count > 0");
+}
+
+// Isa::best with no POLYHIT_ISA goes through xsimd::dispatch; anything else is forced.
+// The environment is read once: a leaf call per block must not pay for getenv.
+inline Isa kernel_isa(Isa requested) {
+  static const bool forced = [] {
+    const char* env = std::getenv("POLYHIT_ISA");
+    return env && *env;
+  }();
+  if (requested == Isa::best && !forced) return Isa::best;
+  return resolve_isa(requested);
+}
+
+// The blocks of a model: Morton runs for Model::blocks, SAH leaves for Model::embree.
+template <class Soup, class Test>
+const SceneModels::Spatial& spatial_model(const Soup& soup, Test test, Model model) {
+  SoupCache& cache = soup.cache();
+  const auto grouping = model == Model::embree ? Grouping::sah : Grouping::morton;
+  return cache.models.spatial_of(grouping, static_cast<int>(test), soup.prepared(test), cache.bounds);
+}
+
+template <class Soup, class Test>
+const EmbreeBvh& bvh_model(const Soup& soup, Test test) {
+  return soup.cache().models.bvh_of(static_cast<int>(test), spatial_model(soup, test, Model::embree));
+}
+
+template <class Soup, class Test>
+std::size_t model_bytes(const Soup& soup, Test test, Model model) {
+  model = choose_model(model, soup.size());
+  if (soup.size() == 0) return 0;
+  if (model == Model::soup) {
+    if constexpr (std::is_same_v<Test, TriangleTest>) return bytes_per_primitive(test);
+    else return bytes_per_primitive(soup, test);
+  }
+  std::size_t bytes = spatial_model(soup, test, model).blocks.bytes();
+  if (model == Model::embree) bytes += bvh_bytes(bvh_model(soup, test));
+  return (bytes + soup.size() / 2) / soup.size();
+}
+
+// A leaf call: the range and the keep-closer update (PrimRange overloads); else the whole soup.
+struct Leaf {
+  std::size_t first = 0, count = 0;
+  bool active = false;
+};
+
+template <class Soup, class Test>
+void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView* hits, std::uint8_t* occ,
+            const Options<Test>& options, Leaf leaf = {}, HitSink* sink = nullptr) {
+  check_rays(rays);
+  const Isa isa = kernel_isa(options.isa);
+  const Prepared& prepared = soup.prepared(options.test);  // may throw (non-convex)
+  // a range in primitive lanes uses the index-ordered blocks, which the tests that group
+  // primitives by key do not have: those run a range in ray packets
+  const int lanes = lane_count(isa == Isa::best ? best_isa() : isa);
+  // all hits: the soup in primitive lanes (HitCollector is a Tracer of blocks)
+  const Layout layout =
+      sink ? Layout::primitive_lanes
+      : leaf.active ? (prepared.uses_key || rays.count >= static_cast<std::size_t>(lanes) ? Layout::ray_packets
+                                                                                         : Layout::primitive_lanes)
+                  : choose_layout(options.layout, rays.count, soup.size(), lanes);
+  // a leaf call is a brute-force query over its range: the caller's BVH is the model
+  const Model model = leaf.active ? Model::soup : choose_model(options.model, soup.size());
+  Job job{kind,
+                  static_cast<int>(options.test),
+                  options.cull_backfaces,
+                  occ != nullptr,
+                  layout == Layout::primitive_lanes,
+                  SceneModel::soup,
+                  &prepared,
+                  nullptr,
+                  0.f,
+                  nullptr,
+                  rays,
+                  hits ? *hits : HitView{},
+                  occ,
+                  leaf.active ? leaf.first : 0,
+                  leaf.active ? leaf.first + leaf.count : soup.size(),
+                  leaf.active,
+                  sink};
+  if (model != Model::soup) {
+    const auto& spatial = spatial_model(soup, options.test, model);
+    job.spatial = &spatial.blocks;
+    job.extent = spatial.extent;
+    job.model = SceneModel::blocks;
+    if (model == Model::embree) {
+      job.bvh = &bvh_model(soup, options.test);
+      job.model = SceneModel::embree;
+    }
+  }
+  if (rays.count) run(job, isa);
+}
+
+}  // namespace polyhit::detail

@@ -5,7 +5,7 @@ add_library(polyhit_scenes STATIC scenes/scenes.cpp)
 target_include_directories(polyhit_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_scenes PUBLIC polyhit::kernels)
 
-add_library(polyhit_io STATIC io/obj.cpp io/rays_csv.cpp)
+add_library(polyhit_io STATIC io/obj.cpp io/float_csv.cpp io/points_csv.cpp io/rays_csv.cpp)
 target_include_directories(polyhit_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_io PUBLIC polyhit_scenes)
 
@@ -27,5 +27,5 @@ add_library(polyhit_sweep STATIC sweep/points.cpp sweep/sweep.cpp)
 target_include_directories(polyhit_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyhit_sweep PUBLIC polyhit_fuzz PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:xsimd>)
 
-add_executable(polyhit cli/main.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp cli/fuzz.cpp cli/sweep.cpp)
+add_executable(polyhit cli/main.cpp cli/scene_soups.cpp cli/inside.cpp cli/trace.cpp cli/info.cpp cli/demo.cpp cli/fuzz.cpp cli/sweep.cpp)
 target_link_libraries(polyhit PRIVATE polyhit_io polyhit_fuzz polyhit_sweep CLI11::CLI11)

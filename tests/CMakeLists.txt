@@ -50,11 +50,14 @@ set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 file(MAKE_DIRECTORY ${cli_out})
 function(polyhit_cli_case name)
-  cmake_parse_arguments(C "" "GOLDEN;EXPECT_ERROR" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "" "GOLDEN;EXPECT_ERROR;COMMAND" "ARGS" ${ARGN})
+  if(NOT C_COMMAND)
+    set(C_COMMAND trace)
+  endif()
   set(out ${cli_out}/${name}.csv)
   # the arguments travel as one |-separated string: a ;-list would be split by add_test
   list(JOIN C_ARGS "|" joined)
-  set(defs -DCLI=$<TARGET_FILE:polyhit> "-DARGS=trace|${joined}|--out|${out}" -DOUT=${out})
+  set(defs -DCLI=$<TARGET_FILE:polyhit> "-DARGS=${C_COMMAND}|${joined}|--out|${out}" -DOUT=${out})
   if(C_GOLDEN)
     list(APPEND defs -DGOLDEN=${cli_dir}/${C_GOLDEN})
   else()
@@ -113,6 +116,35 @@ polyhit_cli_case(nonplanar_refused ARGS --scene ${cli_dir}/bent.obj --rays ${cli
 polyhit_cli_case(triangle_test_on_bowtie ARGS --scene ${cli_dir}/bowtie.obj --rays ${cli_dir}/rays.csv --test watertight
                  EXPECT_ERROR "bowtie.obj:6: face 0: its edges cross")
 polyhit_cli_case(unknown_isa ARGS ${scene} --test watertight --isa avx1024 EXPECT_ERROR "unknown ISA 'avx1024'")
+# --query all: ray 0 meets both triangles from above (front faces, t = 1 and 2), ray 1
+# both from below (back faces), at u = 1/4, v = 1/2; rays 2-4 miss and get one prim -1 row.
+foreach(model soup blocks embree)
+  polyhit_cli_case(all_hits_${model} ARGS ${scene} --test watertight --query all --model ${model}
+                   GOLDEN trace_all_watertight.csv)
+endforeach()
+polyhit_cli_case(all_hits_quads ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test watertight
+                 --query all GOLDEN trace_all_quads_watertight.csv)
+
+# polyhit inside: nested_cubes.obj is [-2,2]^3 around [-1,1]^3. The points: the centre
+# (winding 2), between the shells (1), outside (0), on the inner face x = 1 (flagged; the
+# ray along (1, 0.618, 0.382) then leaves through the outer shell only: 1), and on the
+# inner face z = -1 (flagged; the ray goes in, so it leaves both: 2).
+set(inside_args --scene ${cli_dir}/nested_cubes.obj --points ${cli_dir}/points.csv)
+foreach(test watertight winding)
+  foreach(model soup embree)
+    polyhit_cli_case(inside_${test}_${model} COMMAND inside ARGS ${inside_args} --test ${test} --model ${model}
+                     GOLDEN inside_nested.csv)
+  endforeach()
+endforeach()
+polyhit_cli_case(inside_even_odd COMMAND inside ARGS ${inside_args} --fill even-odd GOLDEN inside_nested_even_odd.csv)
+polyhit_cli_case(inside_open_mesh COMMAND inside ARGS --scene ${cli_dir}/quads.obj --points ${cli_dir}/points.csv
+                 EXPECT_ERROR "quads.obj:[0-9]+: the mesh is not closed: edge .* is a boundary edge")
+polyhit_cli_case(inside_bad_point COMMAND inside ARGS --scene ${cli_dir}/nested_cubes.obj --points ${cli_dir}/bad_point.csv
+                 EXPECT_ERROR "bad_point.csv:3: point 1: a coordinate is not finite")
+polyhit_cli_case(inside_bad_header COMMAND inside ARGS --scene ${cli_dir}/nested_cubes.obj --points ${cli_dir}/rays.csv
+                 EXPECT_ERROR "rays.csv:1: the header must be 'x,y,z'")
+polyhit_cli_case(inside_exact_not_built COMMAND inside ARGS ${inside_args} --test exact
+                 EXPECT_ERROR "--test exact: the exact test is not in this build yet")
 
 # find_package(polyhit) from an outside project, against a fresh install.
 set(consumer_flags "")

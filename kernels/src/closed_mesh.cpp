@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstdio>
 #include <cstdint>
 #include <tuple>
 #include <vector>
@@ -27,13 +28,16 @@ struct Edge {
 };
 
 std::string point(const Vec3& v) {
-  return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g)", double(v.x), double(v.y), double(v.z));
+  return buf;
 }
 
 }  // namespace
 
-std::string unmatched_edge(std::size_t faces, const std::function<std::span<const Vec3>(std::size_t)>& loop,
-                           const std::function<std::size_t(std::size_t)>& caller_index, const char* name) {
+UnmatchedEdge unmatched_edge(std::size_t faces, const std::function<std::span<const Vec3>(std::size_t)>& loop,
+                             const std::function<std::size_t(std::size_t)>& caller_index, const char* name,
+                             Error::Kind kind) {
   std::vector<Edge> edges;
   for (std::size_t f = 0; f < faces; ++f) {
     const std::span<const Vec3> v = loop(f);
@@ -53,11 +57,13 @@ std::string unmatched_edge(std::size_t faces, const std::function<std::span<cons
     while (end < edges.size() && edges[end].lo == edges[g].lo && edges[end].hi == edges[g].hi) ++end;
     const Edge& e = edges[g];
     const std::string which = "edge " + point(e.from) + " -> " + point(e.to) + " of " + face(e);
-    if (end - g == 1) return "the mesh is not closed: " + which + " is a boundary edge (no other face has it)";
+    const Error::Item item{kind, caller_index(e.face)};
+    if (end - g == 1) return {"the mesh is not closed: " + which + " is a boundary edge (no other face has it)", item};
     if (end - g > 2)
-      return "the mesh is not closed: " + which + " is non-manifold (" + std::to_string(end - g) + " faces share it)";
+      return {"the mesh is not closed: " + which + " is non-manifold (" + std::to_string(end - g) + " faces share it)",
+              item};
     if (edges[g].forward == edges[g + 1].forward)
-      return "the mesh is not consistently oriented: " + which + " runs the same way in " + face(edges[g + 1]);
+      return {"the mesh is not consistently oriented: " + which + " runs the same way in " + face(edges[g + 1]), item};
     g = end;
   }
   return {};

@@ -16,7 +16,13 @@ namespace polyhit::detail {
 // not, and why: a boundary edge, faces that run it the same way (inconsistent
 // orientation), or more than two faces (non-manifold). `name` is what a face is called
 // in the message ("triangle", "face", "polygon").
-std::string unmatched_edge(std::size_t faces, const std::function<std::span<const Vec3>(std::size_t)>& loop,
-                           const std::function<std::size_t(std::size_t)>& caller_index, const char* name);
+// The face named is the caller's (caller_index of a loop), and `kind` says what it indexes.
+struct UnmatchedEdge {
+  std::string message;  // empty: the mesh is closed
+  Error::Item item;
+};
+UnmatchedEdge unmatched_edge(std::size_t faces, const std::function<std::span<const Vec3>(std::size_t)>& loop,
+                             const std::function<std::size_t(std::size_t)>& caller_index, const char* name,
+                             Error::Kind kind);
 
 }  // namespace polyhit::detail

@@ -9,7 +9,7 @@ void check_finite(std::span<const Vec3> positions) {
   for (std::size_t v = 0; v < positions.size(); ++v) {
     const Vec3& p = positions[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error("vertex " + std::to_string(v) + ": coordinate is not finite");
+      throw Error("vertex " + std::to_string(v) + ": coordinate is not finite", {Error::Kind::vertex, v});
   }
 }
 
@@ -23,13 +23,14 @@ std::vector<Vec3> gather_faces(std::span<const Vec3> positions, std::span<const 
   vertices.reserve(indices.size());
   for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
     const std::string face = "face " + std::to_string(f);
-    if (offsets[f + 1] < offsets[f]) throw Error(face + ": offsets decrease");
+    if (offsets[f + 1] < offsets[f]) throw Error(face + ": offsets decrease", {Error::Kind::face, f});
     const std::size_t n = offsets[f + 1] - offsets[f];
-    if (n < 3) throw Error(face + ": has " + std::to_string(n) + " vertices; a polygon needs at least 3");
+    if (n < 3) throw Error(face + ": has " + std::to_string(n) + " vertices; a polygon needs at least 3", {Error::Kind::face, f});
     for (std::size_t i = offsets[f]; i < offsets[f + 1]; ++i) {
       if (indices[i] >= positions.size())
         throw Error(face + ": vertex index " + std::to_string(indices[i]) + " is out of range (the soup has " +
-                    std::to_string(positions.size()) + " positions)");
+                    std::to_string(positions.size()) + " positions)",
+                    {Error::Kind::face, f});
       vertices.push_back(positions[indices[i]]);
     }
   }

@@ -21,11 +21,12 @@ struct TriangleMesh {
   static constexpr detail::PrimKind kind = detail::PrimKind::triangles;
   static bool consistent(TriangleTest t) { return t == TriangleTest::watertight; }
   static constexpr const char* consistent_names = "watertight";
-  std::string check() const {
+  detail::UnmatchedEdge check() const {
+    const bool faces = soup.from_faces();
     return detail::unmatched_edge(
         soup.size(), [&](std::size_t i) { return std::span<const Vec3>(soup.triangle(i)); },
-        [&](std::size_t i) { return soup.from_faces() ? soup.face_of(i) : i; },
-        soup.from_faces() ? "face" : "triangle");
+        [&](std::size_t i) { return faces ? soup.face_of(i) : i; }, faces ? "face" : "triangle",
+        faces ? Error::Kind::face : Error::Kind::triangle);
   }
   int side(std::uint32_t p, const Vec3& x) const {
     const auto& t = soup.triangle(p);
@@ -38,10 +39,10 @@ struct PolygonMesh {
   static constexpr detail::PrimKind kind = detail::PrimKind::polygons;
   static bool consistent(PolygonTest t) { return t == PolygonTest::winding; }
   static constexpr const char* consistent_names = "winding";
-  std::string check() const {
+  detail::UnmatchedEdge check() const {
     return detail::unmatched_edge(
         soup.size(), [&](std::size_t p) { return soup.polygon(p); },
-        [&](std::size_t p) { return soup.split() ? soup.face_of(p) : p; }, soup.split() ? "face" : "polygon");
+        [&](std::size_t p) { return soup.split() ? soup.face_of(p) : p; }, "face", Error::Kind::face);
   }
   int side(std::uint32_t p, const Vec3& x) const {
     return detail::side_of_plane(soup.normal(p), soup.plane_point(p), x);
@@ -79,7 +80,7 @@ void check_points(const PointView& p, std::size_t out_count, const char* what) {
   const auto finite = [](float v) { return std::isfinite(v); };
   for (std::size_t i = 0; i < p.count; ++i)
     if (!finite(p.x[i]) || !finite(p.y[i]) || !finite(p.z[i]))
-      throw Error("point " + std::to_string(i) + ": a coordinate is not finite");
+      throw Error("point " + std::to_string(i) + ": a coordinate is not finite", {Error::Kind::point, i});
 }
 
 template <class Mesh, class Test>
@@ -91,8 +92,12 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
                 Mesh::consistent_names + "), not '" + std::string(to_string(options.test)) + "'");
   if (!options.allow_open) {
     detail::SoupCache& cache = mesh.soup.cache();
-    std::call_once(cache.closed_once, [&] { cache.open_edge = mesh.check(); });
-    if (!cache.open_edge.empty()) throw Error(cache.open_edge + " (InsideOptions::allow_open counts crossings anyway)");
+    std::call_once(cache.closed_once, [&] {
+      detail::UnmatchedEdge e = mesh.check();
+      cache.open_edge = std::move(e.message), cache.open_item = e.item;
+    });
+    if (!cache.open_edge.empty())
+      throw Error(cache.open_edge + " (InsideOptions::allow_open counts crossings anyway)", cache.open_item);
   }
   const Options<Test> o{options.test, options.isa, false, Layout::automatic, options.model};
   // the whole line: which crossings are ahead of the point is decided exactly after

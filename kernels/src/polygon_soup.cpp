@@ -123,7 +123,8 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
         if (!refuse) return false;
         throw Error(face_name(f) + ": not planar: vertex " + std::to_string(i) + " is " + std::to_string(std::abs(off)) +
                       " off the plane, beyond the tolerance " + std::to_string(planarity_tolerance) +
-                      " x the face's diagonal " + std::to_string(diagonal));
+                      " x the face's diagonal " + std::to_string(diagonal),
+                    {Error::Kind::face, f});
       }
     }
     Plane pl;
@@ -154,7 +155,8 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
       ++next;
       parts = triangulate(poly);
       if (parts.empty())
-        throw Error(face_name(f) + ": not planar, and its edges cross in its projection, so it cannot be split");
+        throw Error(face_name(f) + ": not planar, and its edges cross in its projection, so it cannot be split",
+                    {Error::Kind::face, f});
     }
     if (parts.empty()) {  // whole
       vertices.insert(vertices.end(), poly.begin(), poly.end());
@@ -187,7 +189,8 @@ const detail::Prepared& PolygonSoup::prepared(PolygonTest test) const {
       for (std::size_t f = 0; f < size(); ++f)
         if (!planes_[f].convex)
           throw Error(face_name(split() ? face_of_[f] : f) + ": not convex, and the " + std::string(to_string(test)) +
-                      " test needs convex polygons (use winding or crossing)");
+                          " test needs convex polygons (use winding or crossing)",
+                      {Error::Kind::face, split() ? face_of_[f] : f});
     std::vector<polygon::Geometry> geometry;
     geometry.reserve(size());
     for (std::size_t f = 0; f < size(); ++f) {

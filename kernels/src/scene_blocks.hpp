@@ -68,6 +68,7 @@ struct SoupCache {
   // inside.hpp's check, made once: empty when the soup is a closed mesh
   std::once_flag closed_once;
   std::string open_edge;
+  Error::Item open_item;
 };
 
 }  // namespace polyhit::detail

@@ -61,7 +61,8 @@ TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std:
       const std::uint32_t index = indices[3 * t + c];
       if (index >= positions.size())
         throw Error("triangle " + std::to_string(t) + ": vertex index " + std::to_string(index) +
-                    " is out of range (the soup has " + std::to_string(positions.size()) + " positions)");
+                        " is out of range (the soup has " + std::to_string(positions.size()) + " positions)",
+                    {Error::Kind::triangle, t});
       corners_[t][c] = positions[index];
     }
   finish();
@@ -76,7 +77,8 @@ TriangleSoup::TriangleSoup(std::span<const Vec3> positions, std::span<const std:
     const std::span<const Vec3> face(vertices.data() + offsets[f], offsets[f + 1] - offsets[f]);
     const auto tris = triangulate(face);
     if (tris.empty())
-      throw Error("face " + std::to_string(f) + ": its edges cross, so it has no triangulation (use a polygon test)");
+      throw Error("face " + std::to_string(f) + ": its edges cross, so it has no triangulation (use a polygon test)",
+                  {Error::Kind::face, f});
     for (std::uint32_t k = 0; k < tris.size(); ++k) {
       corners_.push_back({face[tris[k][0]], face[tris[k][1]], face[tris[k][2]]});
       face_of_.push_back(static_cast<std::uint32_t>(f));

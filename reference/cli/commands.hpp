@@ -11,6 +11,7 @@ void add_info(CLI::App& app);
 void add_demo(CLI::App& app);
 void add_fuzz(CLI::App& app);
 void add_sweep(CLI::App& app);
+void add_inside(CLI::App& app);
 
 // --model auto|soup|blocks|embree, the same names and check on every subcommand.
 inline CLI::Option* add_model_option(CLI::App* cmd, std::string& model, const std::string& what) {

@@ -1,5 +1,5 @@
-// polyhit: trace rays through a scene with any test, show the ISAs, and (in later
-// subcommands) fuzz against Embree and sweep where the methods fail.
+// polyhit: trace rays through a scene with any test, show the ISAs, fuzz against Embree,
+// sweep where the methods fail, and decide which points are inside a closed mesh.
 #include <iostream>
 
 #include "commands.hpp"
@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   polyhit::cli::add_demo(app);
   polyhit::cli::add_fuzz(app);
   polyhit::cli::add_sweep(app);
+  polyhit::cli::add_inside(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

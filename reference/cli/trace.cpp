@@ -1,6 +1,7 @@
-// polyhit trace --scene FILE.obj --rays FILE.csv --test NAME [--query closest|any] [--cull]
+// polyhit trace --scene FILE.obj --rays FILE.csv --test NAME [--query closest|any|all] [--cull]
 //               [--isa NAME] [--model auto|soup|blocks|embree] [--nonplanar refuse|split] --out FILE.csv
 #include <cstdio>
+#include <limits>
 #include <iostream>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "io/obj.hpp"
 #include "io/rays_csv.hpp"
 #include "output_file.hpp"
+#include "scene_soups.hpp"
 #include "polyhit/polyhit.hpp"
 
 namespace polyhit::cli {
@@ -43,7 +45,18 @@ void run(const Soup& soup, const scenes::RaySet& rays, Test test, const TraceArg
   o.model = *parse_model(a.model);  // CLI11 checked the name
   o.cull_backfaces = a.cull;
   OutputFile file(a.out);
-  if (a.query == "any") {
+  if (a.query == "all") {
+    AllHits all;
+    all_hits(soup, rays.view(), all, o);
+    file.stream() << "ray,k,prim,t,u,v,facing\n";
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      if (all.of(i).empty()) file.stream() << i << ",0,-1," << hexfloat(std::numeric_limits<float>::infinity()) << ",0x0p+0,0x0p+0,0\n";
+      std::size_t k = 0;
+      for (const HitRecord& h : all.of(i))
+        file.stream() << i << ',' << k++ << ',' << h.prim << ',' << hexfloat(h.t) << ',' << hexfloat(h.u) << ','
+                      << hexfloat(h.v) << ',' << h.facing << '\n';
+    }
+  } else if (a.query == "any") {
     std::vector<std::uint8_t> hit(rays.size());
     occluded(soup, rays.view(), hit, o);
     file.stream() << "ray,hit,prim,t,u,v\n";
@@ -67,35 +80,11 @@ void trace(const TraceArgs& a) {
   const scenes::RaySet rays = io::read_rays_csv(a.rays);
   // `halfspace` names both a triangle and a polygon test: triangles when every face is one
   const bool triangles = tri && (!poly || obj.all_triangles());
-  // name the OBJ line of the face a soup complains about
-  const auto at_line = [&](const Error& e) {
-    const std::string what = e.what();
-    std::size_t face = 0;
-    if (std::sscanf(what.c_str(), "face %zu:", &face) == 1 && face < obj.faces())
-      return Error(a.scene + ":" + std::to_string(obj.face_lines[face]) + ": " + what);
-    return Error(a.scene + ": " + what);
-  };
-  if (triangles) {
-    // faces of more than 3 vertices are triangulated; prim stays the face index
-    std::unique_ptr<TriangleSoup> soup;
-    try {
-      soup = obj.all_triangles() ? std::make_unique<TriangleSoup>(obj.positions, obj.indices)
-                                 : std::make_unique<TriangleSoup>(obj.positions, obj.offsets, obj.indices);
-    } catch (const Error& e) {
-      throw at_line(e);
-    }
-    run(*soup, rays, *tri, a, *isa);
-  } else {
-    std::unique_ptr<PolygonSoup> soup;
-    try {
-      soup = std::make_unique<PolygonSoup>(obj.positions, obj.offsets, obj.indices, default_planarity_tolerance,
-                                           a.nonplanar == "split" ? NonPlanar::split : NonPlanar::refuse);
-      soup->prepare(*poly);
-    } catch (const Error& e) {
-      throw at_line(e);
-    }
-    run(*soup, rays, *poly, a, *isa);
-  }
+  if (triangles)
+    run(*triangle_soup(obj, a.scene), rays, *tri, a, *isa);
+  else
+    run(*polygon_soup(obj, a.scene, a.nonplanar == "split" ? NonPlanar::split : NonPlanar::refuse, *poly), rays, *poly, a,
+        *isa);
 }
 
 }  // namespace
@@ -108,8 +97,9 @@ void add_trace(CLI::App& app) {
   cmd->add_option("--test", args->test, "Test: barycentric, halfspace, moller_trumbore, watertight, winding_angle, "
                                         "winding, crossing, fan_barycentric")
       ->required();
-  cmd->add_option("--query", args->query, "closest (t, u, v) or any (hit only)")
-      ->check(CLI::IsMember({"closest", "any"}));
+  cmd->add_option("--query", args->query,
+                  "closest (t, u, v), any (hit only) or all (every hit: ray,k,prim,t,u,v,facing, one row per hit)")
+      ->check(CLI::IsMember({"closest", "any", "all"}));
   cmd->add_flag("--cull", args->cull, "Cull back faces");
   cmd->add_option("--nonplanar", args->nonplanar,
                   "Polygon tests: refuse a face off its plane (the default) or split it into triangles")

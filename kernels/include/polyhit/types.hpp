@@ -54,10 +54,23 @@ struct HitView {
   std::size_t count;
 };
 
-// Thrown for bad input: what() names the offending item (face index, vertex index, option).
+// Thrown for bad input: what() names the offending item, and item() says which it is, so
+// a caller can point at it (the CLI names the OBJ line of a face) without parsing text.
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  // face: an index into the caller's faces (offsets); triangle: into its index triples;
+  // vertex: into its positions; point: into a PointView.
+  enum class Kind { none, face, triangle, vertex, point };
+  struct Item {
+    Kind kind = Kind::none;
+    std::size_t index = 0;
+  };
+  explicit Error(const std::string& what) : std::runtime_error(what) {}
+  Error(const std::string& what, Item item) : std::runtime_error(what), item_(item) {}
+  const Item& item() const { return item_; }
+
+ private:
+  Item item_;
 };
 
 }  // namespace polyhit

@@ -8,6 +8,10 @@
 //   model/<model>/<test>/<scene>/<workload>/<coherence>   (scene: spot, K:<k>, or oct-K:<k> octagons)
 //   leaf/<test>/<isa>/<workload>: leaf calls of one ray against 16 triangles (calls_per_s)
 //   embree/<api>/<mode>/<scene>/<workload>/<coherence>    (the same scenes, Embree's triangles)
+//   all/<model>/<test>/spot/<workload>/<coherence>: all_hits() (hits_per_ray)
+//   embree_requery/<mode>/spot/<workload>/<coherence>: every hit by re-querying Embree's closest hit
+//   inside/<model>/spot and cgal/side_of_triangle_mesh/spot: point-in-mesh on 10^6 points
+//     in spot's box (points_per_s; CGAL's case also counts polyhit's disagreements with it)
 // Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
 #include <benchmark/benchmark.h>
 
@@ -23,6 +27,7 @@
 #include <vector>
 
 #include "embree/embree_scene.hpp"
+#include "exact/side_of_mesh.hpp"
 #include "polyhit/polyhit.hpp"
 #include "workloads.hpp"
 
@@ -264,6 +269,112 @@ void register_models() {
       }
 }
 
+// ---- every hit along a ray, and point-in-mesh, on spot ----
+
+void register_mesh_queries() {
+  for (Workload w : {Workload::hit_heavy, Workload::miss_heavy})
+    for (Coherence c : coherences) {
+      const std::string tail = std::string("spot/") + to_string(w) + "/" + to_string(c);
+      for (Model model : {Model::soup, Model::blocks, Model::embree})
+        for (TriangleTest t : {TriangleTest::watertight, TriangleTest::moller_trumbore}) {
+          const std::string name = "all/" + std::string(to_string(model)) + "/" + std::string(to_string(t)) + "/" + tail;
+          benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+            const TriangleSoup& soup = model_soup(0);
+            const Rays& r = *model_data(0, w, c).rays;
+            TriangleOptions o;
+            o.test = t, o.model = model;
+            AllHits out;
+            all_hits(soup, r.view(), out, o);  // warm up: the model and the output's capacity
+            for (auto _ : s) {
+              all_hits(soup, r.view(), out, o);
+              benchmark::DoNotOptimize(out.hits.data());
+            }
+            counters(s, soup.size(), 0, double(bytes_per_primitive(soup, t, model)));
+            s.counters["hits_per_ray"] = double(out.hits.size()) / double(r.n);
+          });
+        }
+      for (embree::Mode mode : {embree::Mode::normal, embree::Mode::robust})
+        benchmark::RegisterBenchmark(("embree_requery/" + std::string(embree::to_string(mode)) + "/" + tail).c_str(),
+                                     [=](benchmark::State& s) {
+                                       const Data& d = model_data(0, w, c);
+                                       const embree::Scene scene(d.mesh, embree::Shape::triangles, mode);
+                                       std::vector<std::uint32_t> counts(d.rays->n);
+                                       for (auto _ : s) {
+                                         scene.hits_by_requery(d.rays->view(), counts);
+                                         benchmark::DoNotOptimize(counts.data());
+                                       }
+                                       counters(s, d.mesh.faces(), 0, 0);
+                                       std::size_t total = 0;
+                                       for (std::uint32_t n : counts) total += n;
+                                       s.counters["hits_per_ray"] = double(total) / double(d.rays->n);
+                                     });
+    }
+
+  // 10^6 points uniformly in spot's box, the same for polyhit and CGAL
+  struct Points {
+    std::vector<float> x, y, z;
+    std::vector<std::int32_t> winding;  // polyhit's, for the comparison with CGAL
+  };
+  static const auto points = [] {
+    const scenes::Mesh m = spot_mesh();
+    Vec3 lo, hi;
+    scenes::bounds(m, lo, hi);
+    scenes::Rng rng(2024);
+    Points p;
+    const std::size_t n = 1000000;
+    const auto in = [&](float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); };
+    for (std::size_t i = 0; i < n; ++i) p.x.push_back(in(lo.x, hi.x)), p.y.push_back(in(lo.y, hi.y)), p.z.push_back(in(lo.z, hi.z));
+    p.winding.resize(n);
+    const TriangleSoup soup(m.positions, m.indices);
+    winding_numbers(soup, {p.x.data(), p.y.data(), p.z.data(), n}, {p.winding.data(), nullptr, n});
+    return std::make_unique<Points>(std::move(p));
+  };
+  for (Model model : {Model::automatic, Model::blocks, Model::embree})
+    benchmark::RegisterBenchmark(("inside/" + std::string(to_string(model)) + "/spot").c_str(), [=](benchmark::State& s) {
+      static const auto p = points();
+      const TriangleSoup& soup = model_soup(0);
+      InsideOptions<TriangleTest> o;
+      o.model = model;
+      std::vector<std::int32_t> w(p->x.size());
+      std::vector<std::uint8_t> on(p->x.size());
+      const PointView view{p->x.data(), p->y.data(), p->z.data(), p->x.size()};
+      for (auto _ : s) {
+        winding_numbers(soup, view, {w.data(), on.data(), w.size()}, o);
+        benchmark::DoNotOptimize(w.data());
+      }
+      s.counters["points_per_s"] = benchmark::Counter(double(s.iterations()) * double(w.size()), benchmark::Counter::kIsRate);
+      std::size_t in = 0;
+      for (std::int32_t v : w) in += v != 0;
+      s.counters["inside_fraction"] = double(in) / double(w.size());
+    })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cgal/side_of_triangle_mesh/spot", [=](benchmark::State& s) {
+    static const auto p = points();
+    const scenes::Mesh m = spot_mesh();
+    std::vector<std::array<Vec3, 3>> tris;
+    for (std::size_t f = 0; f < m.faces(); ++f) {
+      const auto v = m.face(f);
+      tris.push_back({v[0], v[1], v[2]});
+    }
+    const exact::SideOfMesh judge(tris);
+    std::vector<exact::Side> side(p->x.size());
+    for (auto _ : s) {
+      for (std::size_t i = 0; i < side.size(); ++i) side[i] = judge.side(p->x[i], p->y[i], p->z[i]);
+      benchmark::DoNotOptimize(side.data());
+    }
+    s.counters["points_per_s"] = benchmark::Counter(double(s.iterations()) * double(side.size()), benchmark::Counter::kIsRate);
+    std::size_t disagree = 0, boundary = 0;
+    for (std::size_t i = 0; i < side.size(); ++i) {
+      if (side[i] == exact::Side::boundary) {
+        ++boundary;
+        continue;
+      }
+      disagree += (side[i] == exact::Side::inside) != (p->winding[i] != 0);
+    }
+    s.counters["disagreements"] = double(disagree);
+    s.counters["on_boundary"] = double(boundary);
+  })->Unit(benchmark::kMillisecond)->Iterations(1);
+}
+
 void register_all() {
   const auto isas = supported_isas();
   const embree::Mode modes[] = {embree::Mode::normal, embree::Mode::robust};
@@ -343,6 +454,7 @@ int main(int argc, char** argv) {
   polyhit::bench::register_models();
   polyhit::bench::register_leaf_calls();
   polyhit::bench::register_polygon_models();
+  polyhit::bench::register_mesh_queries();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("polyhit_best_isa", std::string(polyhit::to_string(polyhit::best_isa())));

@@ -11,6 +11,10 @@ import sys
 from collections import defaultdict
 
 
+def speed(b):
+    return b.get("rays_per_s", b.get("points_per_s", 0))
+
+
 def load(path):
     """(context, rows by name). With repetitions, the fastest one: the machine is shared,
     and interleaved repetitions (--benchmark_enable_random_interleaving) see its slow
@@ -22,7 +26,7 @@ def load(path):
         if b.get("run_type") == "aggregate":
             continue
         name = b.get("run_name", b["name"])
-        if name not in rows or b.get("rays_per_s", 0) > rows[name].get("rays_per_s", 0):
+        if name not in rows or speed(b) > speed(rows[name]):
             rows[name] = b
     return data.get("context", {}), rows
 

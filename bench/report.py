@@ -181,6 +181,9 @@ def main():
             mr = lambda x: f"{x / 1e6:.2f} M" if x else "-"  # noqa: E731
             w(f"| `{t}` | " + " | ".join(mr(r[m]) for m in chart.MODELS) + f" | {mr(emb)} | {ratio} |")
         w("")
+    queries = os.path.join(data, "bench_mesh_queries.json")
+    if os.path.exists(queries):
+        w(mesh_queries(ratios.load(queries)[1]))
     w("## Hit-heavy beside miss-heavy\n")
     w("![hit vs miss](hit_vs_miss.png)\n")
     parts = []
@@ -210,6 +213,49 @@ def main():
         w(f"![{name}](sweep_{name}.png)\n")
         w(sweep_summary(sweep, name, isa) + "\n")
     print("\n".join(out))
+
+
+def mesh_queries(rows):
+    """The all-hits and point-in-mesh section, from one run of polyhit-bench."""
+    out = ["## All hits and point-in-mesh (spot)\n"]
+    mr = lambda x: f"{x / 1e6:.2f} M" if x else "-"  # noqa: E731
+    out.append("Every hit along each ray (`all_hits`), against the closest hit in the same model, and against "
+               "the loop callers write without an all-hits query (Embree's closest hit again from just past "
+               "the last one). Incoherent rays, rays/s, one run:\n")
+    out.append("| model | test | workload | all hits | closest hit | all / closest | hits per ray |")
+    out.append("| --- | --- | --- | --- | --- | --- | --- |")
+    for m in ("soup", "blocks", "embree"):
+        for t in ("watertight", "moller_trumbore"):
+            for wl in ("hit-heavy", "miss-heavy"):
+                a = rows.get(f"all/{m}/{t}/spot/{wl}/incoherent")
+                c = rows.get(f"model/{m}/{t}/spot/{wl}/incoherent")
+                if not a:
+                    continue
+                ratio = f"{a['rays_per_s'] / c['rays_per_s']:.2f}x" if c else "-"
+                out.append(f"| {m} | `{t}` | {wl} | {mr(a['rays_per_s'])} | {mr(c and c['rays_per_s'])} | {ratio} | "
+                           f"{a['hits_per_ray']:.3f} |")
+    for mode in ("default", "robust"):
+        for wl in ("hit-heavy", "miss-heavy"):
+            r = rows.get(f"embree_requery/{mode}/spot/{wl}/incoherent")
+            if r:
+                out.append(f"| Embree {mode}, re-query loop | - | {wl} | {mr(r['rays_per_s'])} | - | - | "
+                           f"{r['hits_per_ray']:.3f} |")
+    cgal = next((b for n, b in rows.items() if n.startswith("cgal/side_of_triangle_mesh/spot")), None)
+    out.append("\nPoint-in-mesh on 10^6 points uniform in spot's box (`winding_numbers`, watertight; the first "
+               "query of a soup also builds its winding grid), against CGAL's `Side_of_triangle_mesh` on the "
+               "same points, in the same run:\n")
+    out.append("| polyhit model | points/s | over CGAL |")
+    out.append("| --- | --- | --- |")
+    for m in ("auto", "blocks", "embree"):
+        b = rows.get(f"inside/{m}/spot")
+        if b:
+            ratio = f"{b['points_per_s'] / cgal['points_per_s']:.1f}x" if cgal else "-"
+            out.append(f"| {m} | {mr(b['points_per_s'])} | {ratio} |")
+    if cgal:
+        out.append(f"| CGAL `Side_of_triangle_mesh` | {mr(cgal['points_per_s'])} | 1x |")
+        out.append(f"\nDisagreements with CGAL: {int(cgal['disagreements'])} of 10^6 points "
+                   f"({int(cgal['on_boundary'])} on the boundary, not judged).\n")
+    return "\n".join(out) + "\n"
 
 
 def sweep_summary(sweep, name, isa):

@@ -45,6 +45,11 @@ $BIN/polyhit-bench --benchmark_min_time=0.05 --benchmark_repetitions=2 --benchma
   --benchmark_filter='^(model/[a-z]+/[a-z_]+/spot/hit-heavy/incoherent|model/[a-z]+/(watertight|moller_trumbore)/K:[0-9]+/hit-heavy/incoherent|embree/[0-9M]+/default/(spot|K:[0-9]+)/hit-heavy/incoherent)$' \
   --benchmark_out=report.tmp/data/bench_models.json --benchmark_out_format=json > report.tmp/data/bench_models.txt 2>&1
 
+stage "3c/5 bench: all hits and point-in-mesh on spot, against Embree's re-query loop and CGAL's Side_of_triangle_mesh"
+$BIN/polyhit-bench --benchmark_min_time=0.05 --benchmark_repetitions=2 --benchmark_enable_random_interleaving=true \
+  --benchmark_filter='^((all|model)/[a-z]+/(watertight|moller_trumbore)/spot/(hit|miss)-heavy/incoherent|embree_requery/[a-z]+/spot/(hit|miss)-heavy/incoherent|inside/[a-z]+/spot|cgal/side_of_triangle_mesh/spot.*)$' \
+  --benchmark_out=report.tmp/data/bench_mesh_queries.json --benchmark_out_format=json > report.tmp/data/bench_mesh_queries.txt 2>&1
+
 stage "4/5 sweeps: all twelve, $SWEEP_RAYS rays per point, every test and ISA, Embree in both modes"
 $BIN/polyhit sweep --sweep all --rays "$SWEEP_RAYS" --isa all --json report.tmp/data/sweep.json \
   --repro report.tmp/data/sweep.repro > report.tmp/data/sweep.txt

@@ -17,7 +17,8 @@ add_library(polyhit_kernels STATIC
   src/tests.cpp
   src/triangle_soup.cpp
   src/triangulate.cpp
-  src/weights.cpp)
+  src/weights.cpp
+  src/winding_grid.cpp)
 add_library(polyhit::kernels ALIAS polyhit_kernels)
 set_target_properties(polyhit_kernels PROPERTIES OUTPUT_NAME polyhit EXPORT_NAME kernels)
 target_compile_features(polyhit_kernels PUBLIC cxx_std_20)

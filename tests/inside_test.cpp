@@ -226,6 +226,33 @@ TEST(Inside, PointsOnTheSurfaceAreFlaggedAndFlaggedPointsAreOnIt) {
   EXPECT_GT(flagged, verts.size() / 2);  // most vertices are crossings, not silhouette touches
 }
 
+// A large query answers most points from the winding grid (winding_grid.hpp), a small
+// one traces every point: both give the same windings and flags, bit for bit, also
+// where the float grid is coarse (a small sphere far from the origin) and for nested
+// shells.
+TEST(Inside, TheWindingGridGivesWhatTracingEveryPointGives) {
+  const std::vector<scenes::Mesh> meshes = {
+      spot(), joined({scenes::sphere(3, {0, 0, 0}, 1.f), scenes::sphere(2, {0.1f, 0, 0}, 0.5f)}),
+      scenes::sphere(3, {1e6f, 0, 0}, 8.f), scenes::torus(40, 20, {0, 0, 0}, 1.f, 0.3f)};
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    SCOPED_TRACE("mesh " + std::to_string(k));
+    const scenes::Mesh& m = meshes[k];
+    Points p = random_points(m, 30000, 20 + k);  // not scaled: the grid needs 16,384
+    const Points v = vertex_lines(m, 6000, 30 + k);
+    for (std::size_t i = 0; i < v.size(); ++i) p.add({v.x[i], v.y[i], v.z[i]});
+    const TriangleSoup traced(m.positions, m.indices), gridded(m.positions, m.indices);
+    Windings one_by_one(p.size());
+    for (std::size_t base = 0; base < p.size(); base += 1000) {  // small queries never build the grid
+      const std::size_t n = std::min<std::size_t>(1000, p.size() - base);
+      winding_numbers(traced, {p.x.data() + base, p.y.data() + base, p.z.data() + base, n},
+                      {one_by_one.w.data() + base, one_by_one.on.data() + base, n});
+    }
+    const Windings all = windings(gridded, p);
+    EXPECT_EQ(all.w, one_by_one.w);
+    EXPECT_EQ(all.on, one_by_one.on);
+  }
+}
+
 TEST(Inside, AMeshThatIsNotClosedIsRefusedNamingAnEdge) {
   const scenes::Mesh m = scenes::sphere(1, {0, 0, 0}, 1.f);
   Points p;

@@ -75,5 +75,40 @@ TEST(Threads, ConcurrentFirstUseOfEverySceneModelMatchesTheSerialSoup) {
   for (int k = 0; k < 6; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
 }
 
+// The first large point-in-mesh query builds the closedness check and the winding grid
+// once, whichever thread gets there first; all-hits queries run beside it.
+TEST(Threads, ConcurrentPointInMeshAndAllHitsMatchTheSerialResult) {
+  const scenes::Mesh m = scenes::sphere(3, {0.1f, 0.f, 0.f}, 1.f);
+  scenes::Rng rng(37);
+  std::uniform_real_distribution<float> in(-1.3f, 1.3f);
+  std::vector<float> x(20000), y(20000), z(20000);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = in(rng), y[i] = in(rng), z[i] = in(rng);
+  const PointView points{x.data(), y.data(), z.data(), x.size()};
+  const scenes::RaySet rays = scenes::random_rays(m, 4000, rng);
+  std::vector<std::int32_t> ref(x.size());
+  winding_numbers(TriangleSoup(m.positions, m.indices), points, {ref.data(), nullptr, ref.size()});
+  AllHits ref_hits;
+  all_hits(TriangleSoup(m.positions, m.indices), rays.view(), ref_hits);
+
+  const TriangleSoup soup(m.positions, m.indices);
+  std::vector<int> failures(4, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      InsideOptions<TriangleTest> o;
+      o.model = k % 2 ? Model::embree : Model::blocks;
+      std::vector<std::int32_t> w(x.size());
+      winding_numbers(soup, points, {w.data(), nullptr, w.size()}, o);
+      failures[k] += w != ref;
+      AllHits h;
+      TriangleOptions t;
+      t.model = o.model;
+      all_hits(soup, rays.view(), h, t);
+      failures[k] += h.offsets != ref_hits.offsets || h.hits.size() != ref_hits.hits.size();
+    });
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
+}
+
 }  // namespace
 }  // namespace polyhit::testing

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <mutex>
 #include <vector>
 
 #include "closed_mesh.hpp"
 #include "exact_side.hpp"
 #include "submit.hpp"
+#include "winding_grid.hpp"
 
 namespace polyhit {
 
@@ -24,10 +26,11 @@ struct TriangleMesh {
   detail::UnmatchedEdge check() const {
     const bool faces = soup.from_faces();
     return detail::unmatched_edge(
-        soup.size(), [&](std::size_t i) { return std::span<const Vec3>(soup.triangle(i)); },
+        soup.size(), [&](std::size_t i) { return loop(i); },
         [&](std::size_t i) { return faces ? soup.face_of(i) : i; }, faces ? "face" : "triangle",
         faces ? Error::Kind::face : Error::Kind::triangle);
   }
+  std::span<const Vec3> loop(std::size_t p) const { return soup.triangle(p); }
   int side(std::uint32_t p, const Vec3& x) const {
     const auto& t = soup.triangle(p);
     return detail::side_of_triangle_plane(t[0], t[1], t[2], x);
@@ -41,9 +44,10 @@ struct PolygonMesh {
   static constexpr const char* consistent_names = "winding";
   detail::UnmatchedEdge check() const {
     return detail::unmatched_edge(
-        soup.size(), [&](std::size_t p) { return soup.polygon(p); },
+        soup.size(), [&](std::size_t p) { return loop(p); },
         [&](std::size_t p) { return soup.split() ? soup.face_of(p) : p; }, "face", Error::Kind::face);
   }
+  std::span<const Vec3> loop(std::size_t p) const { return soup.polygon(p); }
   int side(std::uint32_t p, const Vec3& x) const {
     return detail::side_of_plane(soup.normal(p), soup.plane_point(p), x);
   }
@@ -72,6 +76,79 @@ class WindingSink final : public detail::HitSink {
   std::uint8_t* on_;
 };
 
+// The grid's rows: one line along +x through the centres of a row of cells. A crossing
+// counts for the centres on the side of its plane the ray arrives from, as in
+// WindingSink; along the row that side changes once, so a binary search finds them.
+template <class Mesh>
+class RowSink final : public detail::HitSink {
+ public:
+  RowSink(const Mesh& mesh, const detail::WindingGrid& grid, int k, std::vector<std::int32_t>& winding)
+      : mesh_(mesh), grid_(grid), k_(k), winding_(winding) {}
+  void add(std::size_t row, const HitRecord& hit) override {
+    const int j = static_cast<int>(row), n = grid_.size(0);
+    const auto side = [&](int i) { return mesh_.side(hit.prim, grid_.centre(i, j, k_)); };
+    std::int32_t* w = winding_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n);
+    const int first = side(0), last = side(n - 1);
+    if (first == last) {
+      if (first == hit.facing)
+        for (int i = 0; i < n; ++i) w[i] -= hit.facing;
+      return;
+    }
+    // the side runs from `first` to `last` (through 0 at most at one centre): find the
+    // first centre on `last`'s side
+    int lo = 0, hi = n - 1;  // side(lo) != last, side(hi) == last
+    while (hi - lo > 1) {
+      const int mid = lo + (hi - lo) / 2;
+      (side(mid) == last ? hi : lo) = mid;
+    }
+    if (last == hit.facing)
+      for (int i = hi; i < n; ++i) w[i] -= hit.facing;
+    else if (first == hit.facing)
+      for (int i = 0; i < hi; ++i)
+        if (side(i) == first) w[i] -= hit.facing;
+  }
+  void end_ray(std::size_t) override {}
+
+ private:
+  const Mesh& mesh_;
+  const detail::WindingGrid& grid_;
+  int k_;
+  std::vector<std::int32_t>& winding_;
+};
+
+template <class Mesh, class Test>
+std::unique_ptr<detail::WindingGrid> build_grid(const Mesh& mesh, const Options<Test>& o) {
+  auto grid = std::make_unique<detail::WindingGrid>(mesh.soup.size(), [&](std::size_t p) { return mesh.loop(p); });
+  if (grid->empty()) return grid;
+  const int nx = grid->size(0), ny = grid->size(1), nz = grid->size(2);
+  const float big = std::numeric_limits<float>::max();
+  std::vector<float> ox(ny), oy(ny), oz(ny), one(ny, 1.f), zero(ny, 0.f), lo(ny, -big), hi(ny, big);
+  std::vector<std::int32_t> winding(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
+  for (int k = 0; k < nz; ++k) {  // one slab of rows per query
+    for (int j = 0; j < ny; ++j) {
+      const Vec3 c = grid->centre(0, j, k);
+      ox[j] = c.x, oy[j] = c.y, oz[j] = c.z;
+    }
+    std::fill(winding.begin(), winding.end(), 0);
+    RowSink<Mesh> sink(mesh, *grid, k, winding);
+    const RayView rows{ox.data(), oy.data(), oz.data(), one.data(), zero.data(), zero.data(), lo.data(), hi.data(),
+                       static_cast<std::size_t>(ny)};
+    detail::submit(mesh.soup, Mesh::kind, rows, nullptr, nullptr, o, {}, &sink);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        std::int8_t& cell = grid->at(i, j, k);
+        const std::int32_t w = winding[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)];
+        if (cell != detail::WindingGrid::surface && w > -127 && w < 128) cell = static_cast<std::int8_t>(w);
+        else cell = detail::WindingGrid::surface;  // or a winding beyond the cell's range: trace
+      }
+  }
+  return grid;
+}
+
+// A query this large builds the grid (about 64 cells per primitive, one ray per row):
+// below it, tracing every point costs less than the build.
+constexpr std::size_t grid_min_points = 16384;
+
 void check_points(const PointView& p, std::size_t out_count, const char* what) {
   if (out_count != p.count)
     throw Error(std::string(what) + " has " + std::to_string(out_count) + " elements for " + std::to_string(p.count) +
@@ -90,35 +167,68 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   if (!Mesh::consistent(options.test))
     throw Error(std::string("point-in-mesh needs a test whose tie rule is consistent between neighbours (") +
                 Mesh::consistent_names + "), not '" + std::string(to_string(options.test)) + "'");
-  if (!options.allow_open) {
-    detail::SoupCache& cache = mesh.soup.cache();
-    std::call_once(cache.closed_once, [&] {
-      detail::UnmatchedEdge e = mesh.check();
-      cache.open_edge = std::move(e.message), cache.open_item = e.item;
-    });
-    if (!cache.open_edge.empty())
-      throw Error(cache.open_edge + " (InsideOptions::allow_open counts crossings anyway)", cache.open_item);
-  }
+  detail::SoupCache& cache = mesh.soup.cache();
+  std::call_once(cache.closed_once, [&] {
+    detail::UnmatchedEdge e = mesh.check();
+    cache.open_edge = std::move(e.message), cache.open_item = e.item;
+  });
+  const bool closed = cache.open_edge.empty();
+  if (!closed && !options.allow_open)
+    throw Error(cache.open_edge + " (InsideOptions::allow_open counts crossings anyway)", cache.open_item);
   const Options<Test> o{options.test, options.isa, false, Layout::automatic, options.model};
+  // only a closed mesh has one winding number per point, whatever the ray: the grid's
+  // rows run along x, the points' rays along point_ray
+  const detail::WindingGrid* grid = nullptr;
+  if (closed && points.count >= grid_min_points)
+    std::call_once(cache.grid_once, [&] { cache.grid = build_grid(mesh, o); });
+  if (closed && cache.grid && !cache.grid->empty()) grid = cache.grid.get();
   // the whole line: which crossings are ahead of the point is decided exactly after
   constexpr std::size_t chunk = 4096;
   const float big = std::numeric_limits<float>::max();
   std::vector<float> ox(chunk), oy(chunk), oz(chunk), dx(chunk, point_ray.x), dy(chunk, point_ray.y),
       dz(chunk, point_ray.z), lo(chunk, -big), hi(chunk, big);
+  // Watertight's t is within 2^-10 |t| + 2^-16 (|o| + R) / |d| of the line's (infinity
+  // norms, R the scene's largest |coordinate|: DepthRule in scene_drivers.hpp), so a
+  // crossing at or ahead of p never has t below -2^-16 (|p| + R): the line can start at
+  // four times that behind p. Other tests have no such bound and trace the whole line.
+  bool half_line = false;
+  if constexpr (std::is_same_v<Test, TriangleTest>) half_line = options.test == TriangleTest::watertight;
+  float extent = 0;
+  for (const detail::Bounds& b : cache.bounds)
+    for (int a = 0; a < 3; ++a) extent = std::max({extent, std::abs(b.lo[a]), std::abs(b.hi[a])});
   std::vector<Vec3> at(chunk);
   std::vector<std::uint8_t> on(chunk);
-  for (std::size_t base = 0; base < points.count; base += chunk) {
-    const std::size_t n = std::min(chunk, points.count - base);
-    for (std::size_t j = 0; j < n; ++j) {
-      ox[j] = points.x[base + j], oy[j] = points.y[base + j], oz[j] = points.z[base + j];
-      at[j] = {ox[j], oy[j], oz[j]};
+  std::vector<std::int32_t> traced(chunk);
+  std::vector<std::size_t> which(chunk);  // the point each ray of the chunk is
+  std::size_t next = 0;
+  while (next < points.count) {
+    // the next chunk of points the grid does not know
+    std::size_t n = 0;
+    for (; next < points.count && n < chunk; ++next) {
+      std::int32_t w = 0;
+      if (grid && grid->lookup(points.x[next], points.y[next], points.z[next], w)) {
+        out.winding[next] = w;
+        if (out.on_surface) out.on_surface[next] = 0;
+        continue;
+      }
+      ox[n] = points.x[next], oy[n] = points.y[next], oz[n] = points.z[next];
+      at[n] = {ox[n], oy[n], oz[n]};
+      if (half_line) {
+        const float scale = std::max({std::abs(ox[n]), std::abs(oy[n]), std::abs(oz[n])}) + extent;
+        lo[n] = -0x1p-14f * scale / std::max({std::abs(point_ray.x), std::abs(point_ray.y), std::abs(point_ray.z)});
+      }
+      which[n++] = next;
     }
-    std::fill_n(out.winding + base, n, 0);
+    if (n == 0) break;
+    std::fill_n(traced.begin(), n, 0);
     std::fill_n(on.begin(), n, 0);
-    WindingSink<Mesh> sink(mesh, at.data(), out.winding + base, on.data());
+    WindingSink<Mesh> sink(mesh, at.data(), traced.data(), on.data());
     const RayView rays{ox.data(), oy.data(), oz.data(), dx.data(), dy.data(), dz.data(), lo.data(), hi.data(), n};
     detail::submit(mesh.soup, Mesh::kind, rays, nullptr, nullptr, o, {}, &sink);
-    if (out.on_surface) std::copy_n(on.begin(), n, out.on_surface + base);
+    for (std::size_t j = 0; j < n; ++j) {
+      out.winding[which[j]] = traced[j];
+      if (out.on_surface) out.on_surface[which[j]] = on[j];
+    }
   }
 }
 

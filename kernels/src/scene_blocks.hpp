@@ -11,6 +11,7 @@
 
 #include "polyhit/types.hpp"
 #include "prepared.hpp"
+#include "winding_grid.hpp"
 
 namespace polyhit::detail {
 
@@ -69,6 +70,9 @@ struct SoupCache {
   std::once_flag closed_once;
   std::string open_edge;
   Error::Item open_item;
+  // and its winding grid, built on the first large query of a closed soup
+  std::once_flag grid_once;
+  std::unique_ptr<WindingGrid> grid;
 };
 
 }  // namespace polyhit::detail

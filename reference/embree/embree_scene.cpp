@@ -147,6 +147,32 @@ void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::si
 
 }  // namespace
 
+void Scene::hits_by_requery(const RayView& r, std::span<std::uint32_t> counts, std::uint32_t limit) const {
+  if (counts.size() != r.count) throw Error("hits_by_requery: counts has the wrong size");
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (std::size_t i = 0; i < r.count; ++i) {
+    counts[i] = 0;
+    if (!accepted(r, i)) continue;
+    float tnear = r.tnear[i];
+    while (counts[i] < limit) {
+      RTCRayHit rh;
+      rh.ray.org_x = r.org_x[i], rh.ray.org_y = r.org_y[i], rh.ray.org_z = r.org_z[i];
+      rh.ray.dir_x = r.dir_x[i], rh.ray.dir_y = r.dir_y[i], rh.ray.dir_z = r.dir_z[i];
+      rh.ray.tnear = tnear, rh.ray.tfar = r.tfar[i];
+      rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &ctx, &rh);
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+      ++counts[i];
+      // past the hit by a relative epsilon, as such loops do: without it, rounding finds
+      // the same hit again (the next float up is not enough either)
+      tnear = rh.ray.tfar + 0x1p-20f * (1.f + std::abs(rh.ray.tfar));
+    }
+  }
+}
+
 void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

@@ -55,6 +55,13 @@ class Scene {
   // Any hit (rtcOccluded1 for Api::one, rtcOccluded16 otherwise).
   void occluded(const RayView& rays, std::span<std::uint8_t> out, Api api) const;
 
+  // Every hit along each ray, found the way callers loop without an all-hits query: the
+  // closest hit, then again from just past it (tnear = t + 2^-20 (1 + |t|)) until a miss,
+  // with rtcIntersect1. counts[i] = the hits ray i met, at most `limit`. The epsilon is
+  // the loop's weak point: two sheets closer than it lose one, and without it rounding
+  // finds the same hit again and again.
+  void hits_by_requery(const RayView& rays, std::span<std::uint32_t> counts, std::uint32_t limit = 1000) const;
+
   // Polygons Embree was given (false: self-intersecting, or degenerate, so left out).
   const std::vector<bool>& included() const { return included_; }
 

@@ -1,7 +1,8 @@
 // A coverage-guided fuzz target (libFuzzer): arbitrary bytes as OBJ and CSV text to the
 // parsers, and as floats for rays and primitives to every kernel. It checks for no crash,
 // no undefined behaviour (under ASan + UBSan), no NaN or out-of-range output, and the
-// scalar path equal to every SIMD ISA, bit for bit.
+// scalar path equal to every SIMD ISA, bit for bit; all hits that agree with the closest
+// hit; point-in-mesh that agrees between models.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "io/obj.hpp"
+#include "io/points_csv.hpp"
 #include "io/rays_csv.hpp"
 #include "polyhit/polyhit.hpp"
 
@@ -72,6 +74,42 @@ void every_isa(const Soup& soup, const RayView& rays, Test test) {
       occluded(soup, rays, any, o);
       for (std::size_t i = 0; i < rays.count; ++i) check(any[i] == (ref.prim[i] != no_hit), "occluded != intersect");
     }
+  // every hit: sorted, in range, and the first one is the closest hit
+  AllHits all;
+  o.isa = Isa::best;
+  all_hits(soup, rays, all, o);
+  check(all.ray_count() == rays.count, "all_hits: one row per ray");
+  for (std::size_t i = 0; i < rays.count; ++i) {
+    const auto h = all.of(i);
+    check(h.empty() == (ref.prim[i] == no_hit), "all_hits has no record exactly when intersect misses");
+    if (h.empty()) continue;
+    check(h[0].prim == ref.prim[i] && std::bit_cast<std::uint32_t>(h[0].t) == std::bit_cast<std::uint32_t>(ref.t[i]),
+          "all_hits' first record is not the closest hit");
+    for (std::size_t k = 0; k < h.size(); ++k) {
+      check(h[k].t >= rays.tnear[i] && h[k].t <= rays.tfar[i] && std::isfinite(h[k].u) && std::isfinite(h[k].v),
+            "all_hits record out of range or NaN");
+      check(h[k].facing == 1 || h[k].facing == -1, "facing is +1 or -1");
+      check(k == 0 || h[k - 1].t <= h[k].t, "all_hits records out of order");
+    }
+  }
+}
+
+// Point-in-mesh on whatever the bytes make (allow_open: they are rarely closed), with
+// the rays' origins as points: no crash, and the same windings in every model.
+template <class Soup, class Test>
+void point_in_mesh(const Soup& soup, const RayView& rays, Test test) {
+  std::vector<float> x, y, z;
+  for (std::size_t i = 0; i < rays.count; ++i)
+    if (std::isfinite(rays.org_x[i]) && std::isfinite(rays.org_y[i]) && std::isfinite(rays.org_z[i]))
+      x.push_back(rays.org_x[i]), y.push_back(rays.org_y[i]), z.push_back(rays.org_z[i]);
+  const PointView p{x.data(), y.data(), z.data(), x.size()};
+  InsideOptions<Test> o;
+  o.test = test, o.allow_open = true, o.model = Model::soup;
+  std::vector<std::int32_t> ref(x.size()), w(x.size());
+  winding_numbers(soup, p, {ref.data(), nullptr, ref.size()}, o);
+  o.model = Model::embree;
+  winding_numbers(soup, p, {w.data(), nullptr, w.size()}, o);
+  check(w == ref, "winding numbers differ between models");
 }
 
 }  // namespace
@@ -85,6 +123,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     (void)io::parse_rays_csv(std::string(io::rays_csv_header) + "\n" + text, "input.csv");
+  } catch (const Error&) {
+  }
+  try {
+    (void)io::parse_points_csv(std::string(io::points_csv_header) + "\n" + text, "input.csv");
   } catch (const Error&) {
   }
 
@@ -113,12 +155,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
   const TriangleSoup soup(pos, idx);
   for (TriangleTest t : all_triangle_tests) every_isa(soup, rays, t);
+  point_in_mesh(soup, rays, TriangleTest::watertight);
   // the same points as one polygon (when planar enough) and as triangles-as-polygons
   std::vector<std::uint32_t> off;
   for (std::uint32_t k = 0; k <= tris; ++k) off.push_back(3 * k);
   try {
     const PolygonSoup polys(pos, off, idx);
     for (PolygonTest t : all_polygon_tests) every_isa(polys, rays, t);
+    point_in_mesh(polys, rays, PolygonTest::winding);
   } catch (const Error&) {
   }
   return 0;

@@ -45,14 +45,8 @@ std::size_t differing_rays(const AllHits& a, const AllHits& b) {
   return bad;
 }
 
-// Random rays, rays at edges and vertices, invalid rays.
 scenes::RaySet workload(const scenes::Mesh& m, std::size_t n, std::uint64_t seed) {
-  scenes::Rng rng(seed);
-  scenes::RaySet rays = scenes::random_rays(m, n, rng);
-  rays.append(scenes::rays_at(scenes::edge_points(m, n / 4, rng), rng));
-  rays.append(scenes::rays_at(scenes::vertex_points(m, n / 4, rng), rng));
-  rays.append(scenes::invalid_rays(50, rng));
-  return rays;
+  return aimed_workload(m, n, seed, 50);
 }
 
 // The first record of every ray is intersect()'s answer, and a ray without records misses.

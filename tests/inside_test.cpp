@@ -237,8 +237,8 @@ TEST(Inside, TheWindingGridGivesWhatTracingEveryPointGives) {
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     SCOPED_TRACE("mesh " + std::to_string(k));
     const scenes::Mesh& m = meshes[k];
-    Points p = random_points(m, 30000, 20 + k);  // not scaled: the grid needs 16,384
-    const Points v = vertex_lines(m, 6000, 30 + k);
+    Points p = random_points(m, 90000, 20 + k);  // not scaled: spot's grid needs 83,000
+    const Points v = vertex_lines(m, 10000, 30 + k);
     for (std::size_t i = 0; i < v.size(); ++i) p.add({v.x[i], v.y[i], v.z[i]});
     const TriangleSoup traced(m.positions, m.indices), gridded(m.positions, m.indices);
     Windings one_by_one(p.size());

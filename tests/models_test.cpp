@@ -22,11 +22,8 @@ scenes::Mesh join(scenes::Mesh a, const scenes::Mesh& b) {
 // Random rays, rays at edges and vertices, invalid rays, and copies of the first ones
 // with short segments and negative tnear.
 scenes::RaySet workload(const scenes::Mesh& m, std::size_t n, std::uint64_t seed) {
-  scenes::Rng rng(seed);
-  scenes::RaySet rays = scenes::random_rays(m, n, rng);
-  rays.append(scenes::rays_at(scenes::edge_points(m, n / 4, rng), rng));
-  rays.append(scenes::rays_at(scenes::vertex_points(m, n / 4, rng), rng));
-  rays.append(scenes::invalid_rays(100, rng));
+  scenes::RaySet rays = aimed_workload(m, n, seed, 100);
+  scenes::Rng rng(seed + 1);
   std::uniform_real_distribution<float> unit(0.f, 1.f);
   for (std::size_t i = 0; i < n / 2; ++i)
     rays.add(rays.origin(i), rays.direction(i), -4.f * unit(rng), 4.f * unit(rng));

@@ -81,7 +81,7 @@ TEST(Threads, ConcurrentPointInMeshAndAllHitsMatchTheSerialResult) {
   const scenes::Mesh m = scenes::sphere(3, {0.1f, 0.f, 0.f}, 1.f);
   scenes::Rng rng(37);
   std::uniform_real_distribution<float> in(-1.3f, 1.3f);
-  std::vector<float> x(20000), y(20000), z(20000);
+  std::vector<float> x(40000), y(40000), z(40000);  // enough to build the winding grid
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = in(rng), y[i] = in(rng), z[i] = in(rng);
   const PointView points{x.data(), y.data(), z.data(), x.size()};
   const scenes::RaySet rays = scenes::random_rays(m, 4000, rng);

@@ -48,10 +48,11 @@ inline constexpr std::int32_t all_prims = std::numeric_limits<std::int32_t>::max
 // The closest hit (or, with AnyHit, whether there is one) of one ray over the blocks it
 // is shown. Each of the drivers below is written over a Tracer: this one, or
 // HitCollector (hit_collector.hpp), which keeps every hit.
-template <class Method_, bool Cull, bool AnyHit, class Arch>
-struct BlockTracer {
+// What every Tracer holds: ray i of the job (of ray_axis_key `key`), prepared for the
+// method, and the blocks it is shown.
+template <class Method_, class Arch>
+struct TracerBase {
   using Method = Method_;
-  static constexpr bool any_hit = AnyHit;
   using L = lanes<Arch>;
   using F = typename L::F;
   using M = typename L::M;
@@ -62,13 +63,23 @@ struct BlockTracer {
   const Prepared& P;
   const Blocks& B;
   RayData rd;
+
+  TracerBase(const Job& job, const Blocks& B_, std::size_t i, int key)
+      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)) {}
+};
+
+template <class Method_, bool Cull, bool AnyHit, class Arch>
+struct BlockTracer : TracerBase<Method_, Arch> {
+  using Base = TracerBase<Method_, Arch>;
+  using typename Base::Method, typename Base::M, typename Base::I;
+  using Base::W, Base::P, Base::B, Base::rd;
+  static constexpr bool any_hit = AnyHit;
+
   Best<Arch> best;
   bool any = false;             // any hit: found one (the drivers then stop)
   float best_t = simd::inf;     // closest hit: the smallest t over the lanes (the drivers prune by it)
 
-  // Ray i of the job (of ray_axis_key `key`) against the blocks B.
-  BlockTracer(const Job& job, const Blocks& B_, std::size_t i, int key)
-      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)) {}
+  using Base::Base;
 
   // Tests block b, its primitives of index in [lo, hi) only; true when it gave a hit (any
   // hit) or a closer one (closest hit).

@@ -8,18 +8,12 @@
 namespace polyhit::detail {
 
 template <class Method_, bool Cull, class Arch>
-struct HitCollector {
-  using Method = Method_;
+struct HitCollector : TracerBase<Method_, Arch> {
+  using Base = TracerBase<Method_, Arch>;
+  using typename Base::Method, typename Base::M, typename Base::I;
+  using Base::W, Base::P, Base::B, Base::rd;
   static constexpr bool any_hit = false;
-  using L = lanes<Arch>;
-  using M = typename L::M;
-  using I = typename L::I;
-  static constexpr std::size_t W = L::width;
-  using RayData = decltype(Method::prepare(std::declval<const simd::RayLanes<Arch>&>(), 0));
 
-  const Prepared& P;
-  const Blocks& B;
-  RayData rd;
   HitSink& sink;
   std::size_t ray;
   // The drivers' stop and prune: never stop, and prune by tnear and tfar alone.
@@ -27,7 +21,7 @@ struct HitCollector {
   static constexpr float best_t = simd::inf;
 
   HitCollector(const Job& job, const Blocks& B_, std::size_t i, int key)
-      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)), sink(*job.sink), ray(i) {}
+      : Base(job, B_, i, key), sink(*job.sink), ray(i) {}
 
   // Always false: a hit never narrows what the drivers search.
   bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = all_prims) {

@@ -145,9 +145,13 @@ std::unique_ptr<detail::WindingGrid> build_grid(const Mesh& mesh, const Options<
   return grid;
 }
 
-// A query this large builds the grid (about 64 cells per primitive, one ray per row):
-// below it, tracing every point costs less than the build.
-constexpr std::size_t grid_min_points = 16384;
+// A query this large builds the grid: its cost is about that of tracing two points per
+// row of cells (512 cells per primitive: about (512 K)^(2/3) rows for K primitives), so
+// it pays from four points per row; at spot's 5,856 triangles, from 83,000 points.
+std::size_t grid_min_points(std::size_t prims) {
+  const double rows = std::pow(512.0 * double(prims), 2.0 / 3.0);
+  return std::max<std::size_t>(16384, static_cast<std::size_t>(4 * rows));
+}
 
 void check_points(const PointView& p, std::size_t out_count, const char* what) {
   if (out_count != p.count)
@@ -179,7 +183,7 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   // only a closed mesh has one winding number per point, whatever the ray: the grid's
   // rows run along x, the points' rays along point_ray
   const detail::WindingGrid* grid = nullptr;
-  if (closed && points.count >= grid_min_points)
+  if (closed && points.count >= grid_min_points(mesh.soup.size()))
     std::call_once(cache.grid_once, [&] { cache.grid = build_grid(mesh, o); });
   if (closed && cache.grid && !cache.grid->empty()) grid = cache.grid.get();
   // the whole line: which crossings are ahead of the point is decided exactly after

@@ -15,6 +15,16 @@ namespace polyhit::testing {
 // Under the sanitizers everything runs ~10x slower; there the counts are divided by 10.
 inline std::size_t scaled(std::size_t n) { return std::getenv("POLYHIT_SANITIZED") ? n / 10 : n; }
 
+// Random rays, rays aimed at edges and at vertices (n / 4 each), and `invalid` invalid rays.
+inline scenes::RaySet aimed_workload(const scenes::Mesh& m, std::size_t n, std::uint64_t seed, std::size_t invalid) {
+  scenes::Rng rng(seed);
+  scenes::RaySet rays = scenes::random_rays(m, n, rng);
+  rays.append(scenes::rays_at(scenes::edge_points(m, n / 4, rng), rng));
+  rays.append(scenes::rays_at(scenes::vertex_points(m, n / 4, rng), rng));
+  rays.append(scenes::invalid_rays(invalid, rng));
+  return rays;
+}
+
 struct Result {
   Hits hits;
   std::vector<std::uint8_t> any;

@@ -3,8 +3,8 @@
 
 Prints, per triangle test, its best (ISA, layout) against Embree's fastest API in
 default mode on the same scene and rays, at K = 1, 16, 256, for hit-heavy and
-miss-heavy rays; the K at which Embree's BVH overtakes brute force; and the targets
-of the benchmark issue. With --markdown, prints the tables as Markdown.
+miss-heavy rays, and the K at which Embree's BVH overtakes brute force. With
+--markdown, prints the tables as Markdown.
 """
 import json
 import sys

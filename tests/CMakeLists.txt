@@ -16,6 +16,8 @@ target_include_directories(isa_identity_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(isa_identity_test PRIVATE polyhit::kernels polyhit_scenes GTest::gtest GTest::gtest_main)
 foreach(isa scalar sse4_2 avx2 avx512)
   add_test(NAME isa_identity_${isa} COMMAND isa_identity_test --gtest_filter=*/${isa})
+  # on a CPU without this ISA every case is a GTEST_SKIP: ctest says skipped, not passed
+  set_tests_properties(isa_identity_${isa} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 polyhit_test(triangulate_test)
 polyhit_test(leaf_call_test)
@@ -203,6 +205,9 @@ foreach(isa sse4_2 avx2)
     set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}")
   endforeach()
 endforeach()
+# fuzz and sweep JSON go through the same whole-or-nothing writer as the CLI's CSV
+add_test(NAME sweep_json_unwritable COMMAND polyhit sweep --sweep grazing --rays 1 --json ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/sweep.json)
+set_tests_properties(sweep_json_unwritable PROPERTIES PASS_REGULAR_EXPRESSION "sweep.json: cannot write the file")
 add_test(NAME info_scene_quads COMMAND polyhit info --scene ${CMAKE_CURRENT_SOURCE_DIR}/cli/quads.obj)
 set_tests_properties(info_scene_quads PROPERTIES PASS_REGULAR_EXPRESSION
                      "faces: 2 \\(4 vertices: 1, 5 vertices: 1\\).*concave: 0.*closed: no \\(9 boundary edges.*triangles: 5")

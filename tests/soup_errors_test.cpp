@@ -21,6 +21,26 @@ std::string error_of(F&& f) {
 
 const std::vector<Vec3> square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
 
+// The drivers index rays in 32 bits: a larger batch is refused, before anything is read
+// (the arrays here hold one float).
+TEST(SoupErrors, MoreThan2To32RaysInOneCallAreRefused) {
+  const TriangleSoup soup = make_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  float f = 0;
+  std::uint32_t p = 0;
+  const std::size_t n = std::size_t(1) << 32;
+  const RayView rays{&f, &f, &f, &f, &f, &f, &f, &f, n};
+  try {
+    intersect(soup, rays, HitView{&f, &f, &f, &p, nullptr, n});
+    ADD_FAILURE() << "2^32 rays were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 2^32 - 1"), std::string::npos) << e.what();
+  }
+  AllHits all;
+  EXPECT_THROW(all_hits(soup, rays, all), Error);
+  std::uint8_t o = 0;
+  EXPECT_THROW(occluded(soup, rays, std::span<std::uint8_t>(&o, n)), Error);
+}
+
 TEST(SoupErrors, TriangleIndexCountMustBeAMultipleOfThree) {
   const std::vector<std::uint32_t> idx = {0, 1, 2, 3};
   EXPECT_EQ(error_of([&] { TriangleSoup(square, idx); }), "index count 4 is not a multiple of 3");

@@ -60,6 +60,7 @@ class Collector final : public detail::HitSink {
 template <class Soup, class Test>
 void collect(const Soup& soup, detail::PrimKind kind, const RayView& rays, AllHits& out, const Options<Test>& options,
              FaceMap map) {
+  detail::check_rays(rays);  // before the per-ray bookkeeping is sized by rays.count
   Collector collector(rays.count, map);
   detail::submit(soup, kind, rays, nullptr, nullptr, options, {}, &collector);
   collector.finish(out);  // only now, so a throw above leaves `out` as it was

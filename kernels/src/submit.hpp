@@ -17,6 +17,9 @@ namespace polyhit::detail {
 
 inline void check_rays(const RayView& r) {
   if (r.count == 0) return;
+  // the drivers index rays in 32 bits
+  if (r.count > 0xffffffffu)
+    throw Error("RayView: " + std::to_string(r.count) + " rays in one call; at most 2^32 - 1 (split the batch)");
   if (!r.org_x || !r.org_y || !r.org_z || !r.dir_x || !r.dir_y || !r.dir_z || !r.tnear || !r.tfar)
     throw Error("RayView: every array must be non-null when count > 0");
 }

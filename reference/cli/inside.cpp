@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "io/obj.hpp"
 #include "io/points_csv.hpp"
-#include "output_file.hpp"
+#include "io/output_file.hpp"
 #include "polyhit/polyhit.hpp"
 #include "scene_soups.hpp"
 
@@ -34,7 +34,7 @@ void run(const Soup& soup, const io::Obj& obj, const std::vector<Vec3>& p, Test 
     if (e.item().kind == Error::Kind::point) throw Error(a.points + ": " + e.what(), e.item());
     throw at_line(obj, a.scene, e);
   }
-  OutputFile file(a.out);
+  io::OutputFile file(a.out);
   file.stream() << "point,winding,inside,on_surface\n";
   const bool even_odd = a.fill == "even-odd";
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "io/obj.hpp"
 #include "io/rays_csv.hpp"
-#include "output_file.hpp"
+#include "io/output_file.hpp"
 #include "scene_soups.hpp"
 #include "polyhit/polyhit.hpp"
 
@@ -44,7 +44,7 @@ void run(const Soup& soup, const scenes::RaySet& rays, Test test, const TraceArg
   o.isa = isa;
   o.model = *parse_model(a.model);  // CLI11 checked the name
   o.cull_backfaces = a.cull;
-  OutputFile file(a.out);
+  io::OutputFile file(a.out);
   if (a.query == "all") {
     AllHits all;
     all_hits(soup, rays.view(), all, o);

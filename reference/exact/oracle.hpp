@@ -71,8 +71,8 @@ struct Polygon {
   Vec3 normal;  // the plane n.(x - c) = 0, as the soup has it
   Vec3 centre;
 };
-// With `convex_only`, a polygon counts as hit where the winding is nonzero (convex
-// polygons have winding 0 or +-1, so both rules agree).
+// A polygon counts as hit where its winding about the line is nonzero (`rule` nonzero)
+// or odd (even_odd); convex polygons have winding 0 or +-1, so for them both rules agree.
 RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull = false);
 
 // The oracle's view of one ray against one triangle, for --replay diagnoses.

@@ -21,6 +21,7 @@
 #include "io/obj.hpp"
 #include "judging.hpp"
 #include "workloads.hpp"
+#include "io/output_file.hpp"
 
 namespace polyhit::fuzz {
 
@@ -264,9 +265,9 @@ int run(const Args& a) {
     for (const Row& r : rows) j["rows"].push_back(to_json(r));
     j["pass"] = status == 0;
     j["reproducers"] = {{"file", a.repro}, {"written", repro.written}, {"omitted_near_boundary", repro.omitted}};
-    const std::string tmp = a.json + ".tmp";
-    std::ofstream(tmp) << j.dump(1) << '\n';
-    std::rename(tmp.c_str(), a.json.c_str());
+    io::OutputFile file(a.json);  // whole or not at all, with the stream and the rename checked
+    file.stream() << j.dump(1) << '\n';
+    file.commit();
   }
   return status;
 }

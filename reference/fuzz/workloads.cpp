@@ -65,7 +65,8 @@ std::vector<Vec3> inner(const std::vector<Vec3>& pts, Vec3 lo, float margin) {
   return out;
 }
 
-// Rays at the targets from above or below the plane z = z0, at least 0.2 in cos from grazing.
+// Rays at the targets from 2 away, on either side of their plane (normal z), at least
+// 0.2 in cos from grazing.
 RaySet through_plane(const std::vector<Vec3>& targets, Rng& rng) {
   return scenes::rays_at(targets, rng, 2.f, {0, 0, 1}, 0.2f);
 }
@@ -104,7 +105,7 @@ const std::vector<std::string>& workload_names(Prims prims) {
 
 std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_t n, std::uint64_t seed,
                                 const scenes::Mesh* scene) {
-  Rng rng(seed * 1000003u + std::hash<std::string>{}(name));
+  Rng rng(seed * 1000003u + scenes::stable_hash(name));
   std::vector<Case> out;
   if (scene && (name == "uniform" || name == "hit-heavy" || name == "miss-heavy" || name == "edge" ||
                 name == "vertex" || name == "invalid")) {

@@ -33,7 +33,8 @@ std::vector<Case> make_workload(Prims prims, const std::string& name, std::size_
 scenes::RaySet from_inside(const std::vector<Vec3>& targets, Vec3 centre, float jitter, scenes::Rng& rng);
 // The targets that keep `margin` inside the grid's square [lo, lo + 1]^2.
 std::vector<Vec3> inner(const std::vector<Vec3>& pts, Vec3 lo, float margin);
-// Rays at the targets from above or below the plane z = z0, at least 0.2 in cos from grazing.
+// Rays at the targets from 2 away, on either side of their plane (normal z), at least
+// 0.2 in cos from grazing.
 scenes::RaySet through_plane(const std::vector<Vec3>& targets, scenes::Rng& rng);
 // The surface for edge/vertex/far, moved by `offset`, with n rays at its shared edges or
 // vertices: a closed sphere of triangles, or a grid of quads for polygons.

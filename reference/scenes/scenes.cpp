@@ -365,3 +365,8 @@ RaySet invalid_rays(std::size_t n, Rng& rng) {
 }
 
 }  // namespace polyhit::scenes
+
+// FNV-1a's published test vectors: the seeds of named workloads are these on every platform
+static_assert(polyhit::scenes::stable_hash("") == 0xcbf29ce484222325u);
+static_assert(polyhit::scenes::stable_hash("a") == 0xaf63dc4c8601ec8cu);
+static_assert(polyhit::scenes::stable_hash("foobar") == 0x85944171f73967e8u);

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "polyhit/types.hpp"
@@ -11,6 +12,14 @@
 namespace polyhit::scenes {
 
 using Rng = std::mt19937_64;
+
+// FNV-1a (64 bits) of a name: the seed offset of a named workload or sweep, the same on
+// every standard library (std::hash is not).
+constexpr std::uint64_t stable_hash(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325u;
+  for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3u;
+  return h;
+}
 
 // An indexed mesh or soup; polygons use offsets (triangles: every 3).
 struct Mesh {

@@ -534,7 +534,7 @@ const std::vector<std::string>& sweep_names() {
 bool is_polygon_sweep(const std::string& name) { return name.rfind("poly-", 0) == 0 || name == "winding-angle-error"; }
 
 std::vector<Point> make_sweep(const std::string& name, std::size_t rays, std::uint64_t seed) {
-  Rng rng(seed * 1000003u + std::hash<std::string>{}(name));
+  Rng rng(seed * 1000003u + scenes::stable_hash(name));
   if (name == "edge-distance") return edge_distance(rays, rng);
   if (name == "shared-edges") return shared_edges(false, rays, rng);
   if (name == "grazing") return grazing(false, rays, rng);

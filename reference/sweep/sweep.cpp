@@ -15,6 +15,7 @@
 #include "fuzz/judging.hpp"
 #include "points.hpp"
 #include "polyhit/polygon/winding_angle.hpp"
+#include "io/output_file.hpp"
 
 namespace polyhit::sweep {
 
@@ -321,13 +322,9 @@ int run(const Args& a) {
     j["records"] = nlohmann::json::array();
     for (const Record& r : records) j["records"].push_back(to_json(r));
     j["guarantees"] = {{"pass", bad.empty()}, {"failed", bad}};
-    const std::string tmp = a.json + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << j.dump(1) << '\n';
-      if (!out) throw Error(a.json + ": cannot write");
-    }
-    std::rename(tmp.c_str(), a.json.c_str());
+    io::OutputFile file(a.json);  // whole or not at all, with the stream and the rename checked
+    file.stream() << j.dump(1) << '\n';
+    file.commit();
   }
   return a.check && !bad.empty() ? 1 : 0;
 }

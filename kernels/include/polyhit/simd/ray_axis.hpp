@@ -6,7 +6,8 @@
 namespace polyhit::simd {
 
 namespace {
-// 2 * kz + (d[kz] < 0), with kz the dominant axis of d (the first of equals).
+// 2 * kz + (d[kz] < 0), with kz the dominant axis of d (ties go to the later axis: the
+// comparisons are strict; types.hpp's dominant_axis gives ties to the earlier one).
 // Rays of one bucket share the axis permutation of the shear, so a packet of them
 // permutes with a uniform index instead of per-lane selects.
 [[maybe_unused]] inline int ray_axis_key(float dx, float dy, float dz) {

@@ -88,7 +88,8 @@ struct Watertight {
     const M needs_exact = valid & ((U == zero) | (V == zero) | (W == zero));
     if (simd::any(needs_exact)) resolve_exact<Arch>(needs_exact, x, y, U, V, W, inside);
 
-    // calculate determinant; det > 0 is a front face (see the note in the README). det = 0
+    // calculate determinant; det > 0 is a front face, d.n < 0 for n = (v1-v0) x (v2-v0)
+    // (README, "Semantics": Faces). det = 0
     // needs no test: t = T/0 is NaN or +-inf, which the depth test rejects.
     const F det = U + V + W;
     valid = valid & inside & (simd::abs(det) <= F(simd::max_float));

@@ -1,4 +1,4 @@
-// reference/cli/output_file.hpp: write a file whole or not at all.
+// reference/io/output_file.hpp: write a file whole or not at all.
 #pragma once
 
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "polyhit/types.hpp"
 
-namespace polyhit::cli {
+namespace polyhit::io {
 
 // Writes to PATH.tmp and renames it over PATH on commit(); a destructor without commit
 // removes the temporary, so a failed run never leaves a partial file behind.
@@ -28,7 +28,9 @@ class OutputFile {
   void commit() {
     out_.close();
     if (!out_) throw Error(path_ + ": write failed");
-    std::filesystem::rename(tmp_, path_);
+    std::error_code ec;
+    std::filesystem::rename(tmp_, path_, ec);
+    if (ec) throw Error(path_ + ": cannot replace the file: " + ec.message());
     committed_ = true;
   }
 
@@ -38,4 +40,4 @@ class OutputFile {
   bool committed_ = false;
 };
 
-}  // namespace polyhit::cli
+}  // namespace polyhit::io

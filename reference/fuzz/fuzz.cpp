@@ -62,24 +62,20 @@ struct Row {
   Tally ours, embree;  // against the exact oracle
   double uv_abs_max = 0;
   std::size_t cross_isa_mismatch = 0, model_mismatch = 0, cracks = 0, double_hits = 0;
+  std::size_t clear_wrong = 0;  // wrong answers by polyhit, judged by the oracle, on clear rays
   bool watertight_claimed = false, uv_reported = false, embree_compared = true;
-  double threshold = 0;
   std::string skipped;
 
   double agreement() const { return judged ? double(judged_agree) / judged : 1.0; }
   bool failed() const {
     if (!skipped.empty()) return false;
     return cross_isa_mismatch > 0 || model_mismatch > 0 || (watertight_claimed && (cracks > 0 || double_hits > 0)) ||
-           (embree_compared && agreement() < threshold);
+           clear_wrong > 0;
   }
 };
-
-// The documented threshold for agreement with Embree: counted on the clear rays only
-// (margin and t gap >= 10^-4, see exact/oracle.hpp), where two correct float tests can
-// differ only through a gross error, and with the disagreements the oracle settles in
-// polyhit's favour counted as agreement (Embree's own cracks must not fail polyhit).
-// Closer to an edge the answer is decided by rounding, and the oracle alone judges it.
-double threshold_for(const std::string&) { return 0.999; }
+// The sweeps' rule: no wrong answer by polyhit on a clear ray (margin and t gap >= 10^-4,
+// see exact/oracle.hpp), judged by the oracle, not by Embree. Closer to an edge the
+// answer is decided by rounding; agreement with Embree is reported, not required.
 
 void print_table(const std::vector<Row>& rows) {
   std::printf("%-9s %-16s %-7s %-17s %9s %7s %8s %9s | %6s %6s %6s %6s | %6s %6s %6s | %6s %6s %6s | %5s %5s %6s %5s %5s %s\n",
@@ -116,7 +112,7 @@ nlohmann::json to_json(const Row& r) {
   j["embree_hits"] = r.embree_compared ? nlohmann::json(r.embree_hits) : nlohmann::json(nullptr);
   j["agree"] = r.embree_compared ? nlohmann::json(r.agree) : nlohmann::json(nullptr);
   j["agreement_away_from_boundary"] = r.agreement();
-  j["agreement_threshold"] = r.threshold;
+  j["clear_wrong"] = r.clear_wrong;
   j["disagree"] = {{"ours_right", r.ours_right}, {"embree_right", r.embree_right}, {"both_wrong", r.both_wrong},
                    {"boundary", r.boundary}};
   const auto tally = [](const Tally& t) {
@@ -198,7 +194,6 @@ int run(const Args& a) {
         for (Isa isa : isas) {
           Row& r = table[{t.name, isa}];
           r.prims = a.prims, r.test = t.name, r.isa = std::string(to_string(isa)), r.workload = wl;
-          r.threshold = threshold_for(wl);
           r.uv_reported = t.reports_uv && !t.polygon;
           r.embree_compared = embree_complete;
           if (!refusal.empty()) {
@@ -226,6 +221,7 @@ int run(const Args& a) {
             // agreement on clear rays, where a disagreement the oracle settles for polyhit
             // (Embree wrong, polyhit right) does not count against it
             if (vo != Verdict::tie && tr.clear) r.judged += 1, r.judged_agree += same || (vo == Verdict::right);
+            r.clear_wrong += tr.clear && vo != Verdict::right && vo != Verdict::tie;
             if (!same) {
               if (vo == Verdict::tie) ++r.boundary;
               else if (vo == Verdict::right) ++r.ours_right;

@@ -211,6 +211,22 @@ TEST(Inside, PointsOnTheSurfaceAreFlaggedAndFlaggedPointsAreOnIt) {
     ASSERT_EQ(judge.winding(on_faces.x[i], on_faces.y[i], on_faces.z[i]), -1);  // exactly on the surface
     EXPECT_EQ(w.on[i], 1) << "point " << i;
   }
+  // points on the box's edges: where the line crosses the surface there (it runs from
+  // inside to outside, or back: both other coordinates at +1 or both at -1, since
+  // point_ray's components are all positive), flagged; everywhere, a flag means the
+  // point is on the surface
+  Points on_edges;
+  std::vector<bool> crossing;
+  for (int i = 0; i < 240; ++i) {
+    const float u = in(rng), a = (i / 3) % 2 ? 1.f : -1.f, b = (i / 6) % 2 ? 1.f : -1.f;
+    on_edges.add(i % 3 == 0 ? Vec3{u, a, b} : i % 3 == 1 ? Vec3{a, u, b} : Vec3{a, b, u});
+    crossing.push_back(a == b);
+  }
+  const Windings we = windings(soup, on_edges);
+  for (std::size_t i = 0; i < on_edges.size(); ++i) {
+    ASSERT_EQ(judge.winding(on_edges.x[i], on_edges.y[i], on_edges.z[i]), -1);
+    if (crossing[i]) EXPECT_EQ(we.on[i], 1) << "edge point " << i;
+  }
   // spot's vertices: whatever is flagged is on the surface
   const scenes::Mesh s = spot();
   Points verts;

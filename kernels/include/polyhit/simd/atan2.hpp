@@ -1,12 +1,16 @@
 // polyhit/simd/atan2.hpp: atan2 written once over lanes<Arch>, so that the winding-angle
 // sum is bit-identical on every ISA (std::atan2 and xsimd::atan2 differ in the last bits).
 // Octant reduction to a = min/max in [0, 1], then an odd degree-15 polynomial fitted
-// (weighted least squares, our own fit) to atan on [0, 1]: |error| < 1.5e-7 rad in float.
+// (weighted least squares, our own fit) to atan on [0, 1]. The polynomial alone is within
+// 1.5e-7 rad; the reconstruction (pi/2 - r, pi - r, rounded in float) adds up to a few
+// ulps of pi, so the whole is within atan2_max_error (tests/atan2_test.cpp, every octant).
 #pragma once
 
 #include "polyhit/simd/lanes.hpp"
 
 namespace polyhit::simd {
+
+inline constexpr double atan2_max_error = 4e-7;  // rad, against the exact atan2 of the float inputs
 
 template <class Arch>
 inline typename lanes<Arch>::F atan2(typename lanes<Arch>::F y, typename lanes<Arch>::F x) {

@@ -6,6 +6,8 @@
 
 namespace polyhit {
 
+detail::HitSink::~HitSink() = default;
+
 namespace {
 
 // Soups whose primitives are parts of the caller's faces report the face and which of its

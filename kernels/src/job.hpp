@@ -14,13 +14,15 @@ struct EmbreeBvh;
 
 // Where a job that wants every hit sends them: add() for each hit of ray `ray`, in no
 // particular order, then end_ray(ray) once per ray that reached the kernels. Defined in
-// the generic translation units (never inlined into a per-ISA one).
+// the generic translation units (never inlined into a per-ISA one). The destructor is
+// the key function, defined in all_hits.cpp: so the type's vtable and typeinfo live
+// there alone, not in every per-ISA translation unit (isa_symbols_are_private).
 struct HitSink {
   virtual void add(std::size_t ray, const HitRecord& hit) = 0;
   virtual void end_ray(std::size_t ray) = 0;
 
  protected:
-  ~HitSink() = default;
+  virtual ~HitSink();
 };
 
 // Which scene model runs the job (Model without `automatic`).

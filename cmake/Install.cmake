@@ -6,6 +6,8 @@ install(TARGETS polyhit_kernels EXPORT polyhitTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/kernels/include/polyhit
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/kernels/include/polyhit/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/polyhit)
 install(EXPORT polyhitTargets NAMESPACE polyhit::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/polyhit)
 

@@ -22,8 +22,11 @@ add_library(polyhit_kernels STATIC
 add_library(polyhit::kernels ALIAS polyhit_kernels)
 set_target_properties(polyhit_kernels PROPERTIES OUTPUT_NAME polyhit EXPORT_NAME kernels)
 target_compile_features(polyhit_kernels PUBLIC cxx_std_20)
+# polyhit/version.hpp comes from project(VERSION)
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/polyhit/version.hpp @ONLY)
 target_include_directories(polyhit_kernels
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Embree builds and traverses the BVH of Model::embree; it stays private (no Embree type
 # in a public header), so consumers link it but never include it.

@@ -4,3 +4,5 @@ project(polyhit_consumer LANGUAGES CXX)
 find_package(polyhit 0.1 CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE polyhit::kernels)
+# the installed polyhit/version.hpp must say the version the package config says
+target_compile_definitions(consumer PRIVATE POLYHIT_PACKAGE_VERSION="${polyhit_VERSION}")

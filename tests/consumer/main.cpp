@@ -2,6 +2,7 @@
 #include <polyhit/polyhit.hpp>
 
 #include <cstdio>
+#include <string>
 
 int main() {
   const polyhit::Vec3 v[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
@@ -12,5 +13,9 @@ int main() {
   std::uint32_t prim;
   polyhit::intersect(soup, {&ox, &oy, &oz, &dx, &dy, &dz, &tn, &tf, 1}, {&t, &u, &w, &prim, nullptr, 1});
   std::printf("prim %u t %g u %g v %g on %s\n", prim, t, u, w, std::string(polyhit::to_string(polyhit::best_isa())).c_str());
+  if (std::string(polyhit::version) != POLYHIT_PACKAGE_VERSION) {
+    std::printf("version.hpp says %s, the package %s\n", polyhit::version, POLYHIT_PACKAGE_VERSION);
+    return 1;
+  }
   return prim == 0 && t == 2.f && u == 0.25f && w == 0.5f ? 0 : 1;
 }

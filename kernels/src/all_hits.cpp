@@ -10,18 +10,6 @@ detail::HitSink::~HitSink() = default;
 
 namespace {
 
-// Soups whose primitives are parts of the caller's faces report the face and which of its
-// triangles (query.cpp's intersect_parts does the same for the closest hit).
-struct FaceMap {
-  const TriangleSoup* tris = nullptr;
-  const PolygonSoup* polys = nullptr;
-  HitRecord operator()(HitRecord h) const {
-    if (tris && tris->from_faces()) h.fan = tris->fan_of(h.prim), h.prim = tris->face_of(h.prim);
-    if (polys && polys->split()) h.fan = polys->fan_base(h.prim) + h.fan, h.prim = polys->face_of(h.prim);
-    return h;
-  }
-};
-
 bool before(const HitRecord& a, const HitRecord& b) {
   if (a.t != b.t) return a.t < b.t;
   if (a.prim != b.prim) return a.prim < b.prim;
@@ -29,12 +17,17 @@ bool before(const HitRecord& a, const HitRecord& b) {
 }
 
 // Rays arrive in the drivers' order (bucketed by axis), each one's hits together: they
-// are staged, sorted per ray, and laid out in ray order at the end.
+// are staged (as faces, for a soup of parts: detail::part_to_face), sorted per ray, and
+// laid out in ray order at the end.
+template <class Soup>
 class Collector final : public detail::HitSink {
  public:
-  Collector(std::size_t rays, FaceMap map) : start_(rays, 0), count_(rays, 0), map_(map) {}
+  Collector(std::size_t rays, const Soup& soup) : start_(rays, 0), count_(rays, 0), soup_(soup) {}
 
-  void add(std::size_t, const HitRecord& hit) override { staged_.push_back(map_(hit)); }
+  void add(std::size_t, const HitRecord& hit) override {
+    staged_.push_back(hit);
+    if (detail::has_parts(soup_)) detail::part_to_face(soup_, staged_.back().prim, staged_.back().fan);
+  }
   void end_ray(std::size_t ray) override {
     start_[ray] = open_;
     count_[ray] = staged_.size() - open_;
@@ -56,14 +49,13 @@ class Collector final : public detail::HitSink {
   std::vector<HitRecord> staged_;
   std::vector<std::size_t> start_, count_;
   std::size_t open_ = 0;
-  FaceMap map_;
+  const Soup& soup_;
 };
 
 template <class Soup, class Test>
-void collect(const Soup& soup, detail::PrimKind kind, const RayView& rays, AllHits& out, const Options<Test>& options,
-             FaceMap map) {
+void collect(const Soup& soup, detail::PrimKind kind, const RayView& rays, AllHits& out, const Options<Test>& options) {
   detail::check_rays(rays);  // before the per-ray bookkeeping is sized by rays.count
-  Collector collector(rays.count, map);
+  Collector<Soup> collector(rays.count, soup);
   detail::submit(soup, kind, rays, nullptr, nullptr, options, {}, &collector);
   collector.finish(out);  // only now, so a throw above leaves `out` as it was
 }
@@ -71,11 +63,11 @@ void collect(const Soup& soup, detail::PrimKind kind, const RayView& rays, AllHi
 }  // namespace
 
 void all_hits(const TriangleSoup& soup, const RayView& rays, AllHits& out, const TriangleOptions& options) {
-  collect(soup, detail::PrimKind::triangles, rays, out, options, FaceMap{&soup, nullptr});
+  collect(soup, detail::PrimKind::triangles, rays, out, options);
 }
 
 void all_hits(const PolygonSoup& soup, const RayView& rays, AllHits& out, const PolygonOptions& options) {
-  collect(soup, detail::PrimKind::polygons, rays, out, options, FaceMap{nullptr, &soup});
+  collect(soup, detail::PrimKind::polygons, rays, out, options);
 }
 
 }  // namespace polyhit

@@ -118,7 +118,8 @@ class RowSink final : public detail::HitSink {
 
 template <class Mesh, class Test>
 std::unique_ptr<detail::WindingGrid> build_grid(const Mesh& mesh, const Options<Test>& o) {
-  auto grid = std::make_unique<detail::WindingGrid>(mesh.soup.size(), [&](std::size_t p) { return mesh.loop(p); });
+  auto grid = std::make_unique<detail::WindingGrid>(mesh.soup.cache().bounds,
+                                                    [&](std::size_t p) { return mesh.loop(p); });
   if (grid->empty()) return grid;
   const int nx = grid->size(0), ny = grid->size(1), nz = grid->size(2);
   const float big = std::numeric_limits<float>::max();
@@ -175,6 +176,8 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   std::call_once(cache.closed_once, [&] {
     detail::UnmatchedEdge e = mesh.check();
     cache.open_edge = std::move(e.message), cache.open_item = e.item;
+    for (const detail::Bounds& b : cache.bounds)
+      for (int a = 0; a < 3; ++a) cache.extent = std::max({cache.extent, std::abs(b.lo[a]), std::abs(b.hi[a])});
   });
   const bool closed = cache.open_edge.empty();
   if (!closed && !options.allow_open)
@@ -197,9 +200,7 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   // four times that behind p. Other tests have no such bound and trace the whole line.
   bool half_line = false;
   if constexpr (std::is_same_v<Test, TriangleTest>) half_line = options.test == TriangleTest::watertight;
-  float extent = 0;
-  for (const detail::Bounds& b : cache.bounds)
-    for (int a = 0; a < 3; ++a) extent = std::max({extent, std::abs(b.lo[a]), std::abs(b.hi[a])});
+  const float behind = 0x1p-14f / std::max({std::abs(point_ray.x), std::abs(point_ray.y), std::abs(point_ray.z)});
   std::vector<Vec3> at(chunk);
   std::vector<std::uint8_t> on(chunk);
   std::vector<std::int32_t> traced(chunk);
@@ -218,8 +219,8 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
       ox[n] = points.x[next], oy[n] = points.y[next], oz[n] = points.z[next];
       at[n] = {ox[n], oy[n], oz[n]};
       if (half_line) {
-        const float scale = std::max({std::abs(ox[n]), std::abs(oy[n]), std::abs(oz[n])}) + extent;
-        lo[n] = -0x1p-14f * scale / std::max({std::abs(point_ray.x), std::abs(point_ray.y), std::abs(point_ray.z)});
+        const float scale = std::max({std::abs(ox[n]), std::abs(oy[n]), std::abs(oz[n])}) + cache.extent;
+        lo[n] = -behind * scale;
       }
       which[n++] = next;
     }

@@ -45,8 +45,7 @@ void check_keep_closer(const HitView& hits) {
 namespace {
 // Soups whose primitives are parts of faces map prim back to faces; a range of parts
 // would not mean what the caller asked.
-bool has_parts(const TriangleSoup& soup) { return soup.from_faces(); }
-bool has_parts(const PolygonSoup& soup) { return soup.split(); }
+using detail::has_parts;
 
 template <class Soup, class Test>
 void leaf_intersect(const Soup& soup, detail::PrimKind kind, PrimRange range, const RayView& rays, const HitView& hits,
@@ -85,39 +84,33 @@ std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test, Model
 }
 
 namespace {
-// A soup whose primitives are parts of the caller's faces (triangulated or split): the
-// kernels see the parts, and prim and fan are mapped back to the faces after.
-template <class Soup, class Test, class FaceOf, class FanOf>
-void intersect_parts(const Soup& soup, detail::PrimKind kind, const RayView& rays, const HitView& hits,
-                     const Options<Test>& options, FaceOf face_of, FanOf fan_of) {
+// The closest hit, with prim and fan mapped back to the faces (detail::part_to_face),
+// or straight through for a soup without parts.
+template <class Soup, class Test>
+void intersect_faces(const Soup& soup, detail::PrimKind kind, const RayView& rays, const HitView& hits,
+                     const Options<Test>& options) {
+  check_hits(rays, hits);
+  if (!has_parts(soup)) return submit(soup, kind, rays, &hits, nullptr, options);
   std::vector<std::uint32_t> scratch;
   HitView h = hits;
   if (!h.prim && h.fan) scratch.resize(rays.count), h.prim = scratch.data();
   submit(soup, kind, rays, &h, nullptr, options);
   if (!h.prim) return;
   for (std::size_t i = 0; i < rays.count; ++i) {
-    const std::uint32_t p = h.prim[i];
-    if (p == no_hit) continue;
-    if (h.fan) h.fan[i] = fan_of(p, h.fan[i]);
-    h.prim[i] = face_of(p);
+    if (h.prim[i] == no_hit) continue;
+    std::uint32_t fan = h.fan ? h.fan[i] : 0;
+    detail::part_to_face(soup, h.prim[i], fan);
+    if (h.fan) h.fan[i] = fan;
   }
 }
 }  // namespace
 
 void intersect(const TriangleSoup& soup, const RayView& rays, const HitView& hits, const TriangleOptions& options) {
-  check_hits(rays, hits);
-  if (!soup.from_faces()) return submit(soup, detail::PrimKind::triangles, rays, &hits, nullptr, options);
-  intersect_parts(
-      soup, detail::PrimKind::triangles, rays, hits, options, [&](std::uint32_t p) { return soup.face_of(p); },
-      [&](std::uint32_t p, std::uint32_t) { return soup.fan_of(p); });
+  intersect_faces(soup, detail::PrimKind::triangles, rays, hits, options);
 }
 
 void intersect(const PolygonSoup& soup, const RayView& rays, const HitView& hits, const PolygonOptions& options) {
-  check_hits(rays, hits);
-  if (!soup.split()) return submit(soup, detail::PrimKind::polygons, rays, &hits, nullptr, options);
-  intersect_parts(
-      soup, detail::PrimKind::polygons, rays, hits, options, [&](std::uint32_t p) { return soup.face_of(p); },
-      [&](std::uint32_t p, std::uint32_t fan) { return soup.fan_base(p) + fan; });
+  intersect_faces(soup, detail::PrimKind::polygons, rays, hits, options);
 }
 
 void occluded(const TriangleSoup& soup, const RayView& rays, std::span<std::uint8_t> out,

@@ -70,6 +70,7 @@ struct SoupCache {
   std::once_flag closed_once;
   std::string open_edge;
   Error::Item open_item;
+  float extent = 0;  // the largest |coordinate| of the primitives' boxes, made with the check
   // and its winding grid, built on the first large query of a closed soup
   std::once_flag grid_once;
   std::unique_ptr<WindingGrid> grid;

@@ -114,4 +114,15 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
   if (rays.count) run(job, isa);
 }
 
+// Soups whose primitives are parts of the caller's faces (triangulated or split): the
+// kernels see the parts, and a hit's (prim, fan) is mapped back to (face, fan of the face).
+inline bool has_parts(const TriangleSoup& soup) { return soup.from_faces(); }
+inline bool has_parts(const PolygonSoup& soup) { return soup.split(); }
+inline void part_to_face(const TriangleSoup& soup, std::uint32_t& prim, std::uint32_t& fan) {
+  fan = soup.fan_of(prim), prim = soup.face_of(prim);
+}
+inline void part_to_face(const PolygonSoup& soup, std::uint32_t& prim, std::uint32_t& fan) {
+  fan = soup.fan_base(prim) + fan, prim = soup.face_of(prim);
+}
+
 }  // namespace polyhit::detail

@@ -35,10 +35,10 @@ Slab slab_of(std::span<const Vec3> v) {
 }
 }  // namespace
 
-WindingGrid::WindingGrid(std::size_t count, const std::function<std::span<const Vec3>(std::size_t)>& loop) {
+WindingGrid::WindingGrid(std::span<const Bounds> prims,
+                         const std::function<std::span<const Vec3>(std::size_t)>& loop) {
+  const std::size_t count = prims.size();
   if (count == 0) return;
-  std::vector<Bounds> prims(count);
-  for (std::size_t p = 0; p < count; ++p) prims[p] = bounds_of(loop(p));
   Bounds box = prims[0];
   for (const Bounds& b : prims)
     for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], b.lo[a]), box.hi[a] = std::max(box.hi[a], b.hi[a]);
@@ -48,8 +48,8 @@ WindingGrid::WindingGrid(std::size_t count, const std::function<std::span<const 
     if (!(extent[a] > 0)) return;  // flat: no volume to grid
     volume *= extent[a];
   }
-  // cubic cells, about 512 per primitive: at spot's 5,856 triangles, 6% of the cells
-  // are reached by the surface (11% at 64 per primitive), 3 MB
+  // cubic cells, about 512 per primitive: at spot's 5,856 triangles, 3.5% of the cells
+  // are marked (8.4% by the boxes alone; 11.5% at 64 cells per primitive), 3 MB
   const double cell = std::cbrt(volume / (512.0 * double(prims.size())));
   for (int a = 0; a < 3; ++a) {
     n_[a] = static_cast<int>(std::clamp(std::ceil(extent[a] / cell), 1.0, 256.0));
@@ -67,7 +67,7 @@ WindingGrid::WindingGrid(std::size_t count, const std::function<std::span<const 
     // the slab, grown by the margin and by the cell's half extent along n
     const double reach = s.thickness + (std::abs(s.n[0]) * h_[0] + std::abs(s.n[1]) * h_[1] + std::abs(s.n[2]) * h_[2]) *
                                            (0.5 + 1.0 / 16);
-    const bool flat = s.n[0] != 0 || s.n[1] != 0 || s.n[2] != 0;  // else (no area) keep the whole box
+    const bool has_plane = s.n[0] != 0 || s.n[1] != 0 || s.n[2] != 0;  // else (no area) keep the whole box
     int from[3], to[3];
     for (int a = 0; a < 3; ++a) {
       const double margin = h_[a] / 16;
@@ -77,7 +77,7 @@ WindingGrid::WindingGrid(std::size_t count, const std::function<std::span<const 
     for (int k = from[2]; k <= to[2]; ++k)
       for (int j = from[1]; j <= to[1]; ++j)
         for (int i = from[0]; i <= to[0]; ++i) {
-          if (flat) {
+          if (has_plane) {
             const double c[3] = {lo_[0] + (i + 0.5) * h_[0], lo_[1] + (j + 0.5) * h_[1], lo_[2] + (k + 0.5) * h_[2]};
             if (std::abs(s.n[0] * c[0] + s.n[1] * c[1] + s.n[2] * c[2] - s.d) > reach) continue;
           }

@@ -17,14 +17,16 @@
 
 namespace polyhit::detail {
 
+struct Bounds;
+
 class WindingGrid {
  public:
   static constexpr std::int8_t surface = -128;  // a cell the surface may reach: trace
 
-  // Cells over the mesh's box, about 512 per primitive and at most 256 per axis; cells a
-  // primitive (loop(p), p < count) may reach are marked `surface`. Empty (no cells) for a
-  // box of zero extent along some axis.
-  WindingGrid(std::size_t count, const std::function<std::span<const Vec3>(std::size_t)>& loop);
+  // Cells over the mesh's box, about 512 per primitive and at most 256 per axis; cells
+  // primitive p (its box bounds[p], its vertices loop(p)) may reach are marked `surface`.
+  // Empty (no cells) for a box of zero extent along some axis.
+  WindingGrid(std::span<const Bounds> bounds, const std::function<std::span<const Vec3>(std::size_t)>& loop);
 
   bool empty() const { return cells_.empty(); }
   int size(int axis) const { return n_[axis]; }

@@ -147,6 +147,18 @@ void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::si
 
 }  // namespace
 
+namespace {
+// Ray i of `r` as one Embree ray, with no hit yet.
+void fill_ray(RTCRayHit& rh, const RayView& r, std::size_t i) {
+  rh.ray.org_x = r.org_x[i], rh.ray.org_y = r.org_y[i], rh.ray.org_z = r.org_z[i];
+  rh.ray.dir_x = r.dir_x[i], rh.ray.dir_y = r.dir_y[i], rh.ray.dir_z = r.dir_z[i];
+  rh.ray.tnear = r.tnear[i], rh.ray.tfar = r.tfar[i];
+  rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+}  // namespace
+
 void Scene::hits_by_requery(const RayView& r, std::span<std::uint32_t> counts, std::uint32_t limit) const {
   if (counts.size() != r.count) throw Error("hits_by_requery: counts has the wrong size");
   RTCIntersectContext ctx;
@@ -157,12 +169,8 @@ void Scene::hits_by_requery(const RayView& r, std::span<std::uint32_t> counts, s
     float tnear = r.tnear[i];
     while (counts[i] < limit) {
       RTCRayHit rh;
-      rh.ray.org_x = r.org_x[i], rh.ray.org_y = r.org_y[i], rh.ray.org_z = r.org_z[i];
-      rh.ray.dir_x = r.dir_x[i], rh.ray.dir_y = r.dir_y[i], rh.ray.dir_z = r.dir_z[i];
-      rh.ray.tnear = tnear, rh.ray.tfar = r.tfar[i];
-      rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      fill_ray(rh, r, i);
+      rh.ray.tnear = tnear;
       rtcIntersect1(impl_->scene, &ctx, &rh);
       if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
       ++counts[i];
@@ -194,19 +202,11 @@ void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
     if (h.prim) h.prim[i] = I.prim_of[prim];
     if (h.fan) h.fan[i] = I.fan_of[prim];
   };
-  const auto single = [&](std::size_t i, RTCRayHit& rh) {
-    rh.ray.org_x = r.org_x[i], rh.ray.org_y = r.org_y[i], rh.ray.org_z = r.org_z[i];
-    rh.ray.dir_x = r.dir_x[i], rh.ray.dir_y = r.dir_y[i], rh.ray.dir_z = r.dir_z[i];
-    rh.ray.tnear = r.tnear[i], rh.ray.tfar = r.tfar[i];
-    rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  };
   switch (api) {
     case Api::one:
       for (std::size_t i = 0; i < r.count; ++i) {
         RTCRayHit rh;
-        single(i, rh);
+        fill_ray(rh, r, i);
         if (accepted(r, i)) rtcIntersect1(I.scene, &ctx, &rh);
         store(i, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
       }
@@ -218,7 +218,7 @@ void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
       for (std::size_t b = 0; b < r.count; b += chunk) {
         const std::size_t n = std::min(chunk, r.count - b);
         for (std::size_t j = 0; j < n; ++j) {
-          single(b + j, rh[j]);
+          fill_ray(rh[j], r, b + j);
           // a ray Embree would reject becomes one it never hits: tnear > tfar
           if (!accepted(r, b + j)) rh[j].ray.org_x = rh[j].ray.org_y = rh[j].ray.org_z = 0, rh[j].ray.dir_x = 1,
                                    rh[j].ray.dir_y = rh[j].ray.dir_z = 0, rh[j].ray.tnear = 1, rh[j].ray.tfar = 0;

@@ -52,7 +52,6 @@ class TriangleCases : public ::testing::TestWithParam<Param> {
     EXPECT_EQ(h.u[0], 0.f);
     EXPECT_EQ(h.v[0], 0.f);
   }
-  bool watertight() const { return GetParam().test == TriangleTest::watertight; }
 };
 
 TEST_P(TriangleCases, CentreIsHitAtTheBarycentre) {
@@ -72,22 +71,28 @@ TEST_P(TriangleCases, CullingDropsOnlyTheBackFace) {
 // lambda >= 0) hit them all. watertight gives each point to exactly one side: its tie
 // rule shifts the point by -eps along the sheared x axis and -delta along y. For a ray
 // along -z the shear swaps x and y, so the point moves to y - eps, then x - delta:
-// only the hypotenuse BC keeps such points inside.
+// only the hypotenuse BC keeps such points inside. exact moves the line by +eps along
+// axis k+1 and +delta along k+2, k = z the ray's dominant axis: the point moves to
+// x + eps, then y + delta, which keeps it inside on AB, CA and at A only.
 struct Boundary {
   const char* name;
   float x, y;
-  bool watertight_hits;
+  bool watertight_hits, exact_hits;
 };
 const Boundary boundary_points[] = {
-    {"edge AB", 0.5f, 0.f, false}, {"edge BC", 0.5f, 0.5f, true}, {"edge CA", 0.f, 0.5f, false},
-    {"vertex A", 0.f, 0.f, false}, {"vertex B", 1.f, 0.f, false},  {"vertex C", 0.f, 1.f, false},
+    {"edge AB", 0.5f, 0.f, false, true},  {"edge BC", 0.5f, 0.5f, true, false}, {"edge CA", 0.f, 0.5f, false, true},
+    {"vertex A", 0.f, 0.f, false, true},  {"vertex B", 1.f, 0.f, false, false}, {"vertex C", 0.f, 1.f, false, false},
 };
 
 TEST_P(TriangleCases, EdgesAndVerticesFollowTheTestsRule) {
   for (const Boundary& b : boundary_points) {
     SCOPED_TRACE(b.name);
     const Hits h = one({b.x, b.y, 1}, {0, 0, -1});
-    if (!watertight() || b.watertight_hits) expect_hit(h, 1.f, b.x, b.y);
+    const TriangleTest test = GetParam().test;
+    const bool hits = test == TriangleTest::watertight ? b.watertight_hits
+                      : test == TriangleTest::exact    ? b.exact_hits
+                                                       : true;
+    if (hits) expect_hit(h, 1.f, b.x, b.y);
     else expect_miss(h);
   }
 }

@@ -63,9 +63,18 @@ struct TracerBase {
   const Prepared& P;
   const Blocks& B;
   RayData rd;
+  const RayView& rays;
+  std::size_t ray;  // its index in rays
 
   TracerBase(const Job& job, const Blocks& B_, std::size_t i, int key)
-      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)) {}
+      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)), rays(job.rays), ray(i) {}
+
+  // A hit on primitive prim, as the caller gets it: exact_order methods refine t, u and v;
+  // the others divide U and V by den.
+  void finish(std::int32_t prim, float& t, float U, float V, float den, float& u, float& v) const {
+    if constexpr (exact_order<Method>) finish_lane<Method>(P, scalar_ray<Method>(rays, ray), prim, t, u, v);
+    else u = U / den, v = V / den;
+  }
 };
 
 template <class Method_, bool Cull, bool AnyHit, class Arch>
@@ -93,7 +102,13 @@ struct BlockTracer : TracerBase<Method_, Arch> {
         return any;  // early exit
       } else {
         // lanes see primitives out of index order, so a tie in t goes to the lower index explicitly
-        const M closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
+        M closer;
+        if constexpr (exact_order<Method>) {
+          closer = exact_closer<Method, Arch>(hit, c, pid, best, P,
+                                              [&](std::size_t) { return scalar_ray<Method>(this->rays, this->ray); });
+        } else {
+          closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
+        }
         best.t = simd::select(closer, c.t, best.t);
         best.U = simd::select(closer, c.U, best.U);
         best.V = simd::select(closer, c.V, best.V);
@@ -115,6 +130,23 @@ struct BlockTracer : TracerBase<Method_, Arch> {
     }
   }
 
+  // Whether lane j's hit beats lane w's: the smaller t (exactly, for exact_order), ties
+  // to the lower prim.
+  bool closer_lane(const typename Best<Arch>::Spilled& s, std::size_t j, std::size_t w) const {
+    if constexpr (exact_order<Method>) {
+      // U holds the bound on |t~ - t|
+      if (s.t[j] + s.U[j] < s.t[w] - s.U[w]) return true;
+      if (s.t[j] - s.U[j] > s.t[w] + s.U[w]) return false;
+      const int order = Method::order_t(scalar_ray<Method>(this->rays, this->ray),
+                                        P.head.data() + std::size_t(s.prim[j]) * P.head_floats,
+                                        P.head.data() + std::size_t(s.prim[w]) * P.head_floats);
+      if (order != 0) return order < 0;
+    } else {
+      if (s.t[j] != s.t[w]) return s.t[j] < s.t[w];
+    }
+    return s.prim[j] < s.prim[w];
+  }
+
   // Ray i's result: the smallest (t, prim) over the lanes.
   void write(const Job& job, std::size_t i) const {
     if constexpr (AnyHit) {
@@ -125,9 +157,11 @@ struct BlockTracer : TracerBase<Method_, Arch> {
       const auto s = best.spill();
       std::size_t w = W;
       for (std::size_t j = 0; j < W; ++j)
-        if (s.prim[j] >= 0 && (w == W || s.t[j] < s.t[w] || (s.t[j] == s.t[w] && s.prim[j] < s.prim[w]))) w = j;
+        if (s.prim[j] >= 0 && (w == W || closer_lane(s, j, w))) w = j;
       // some lane hit, so w < W
-      emit_hit(job, i, s.t[w], s.U[w] / s.den[w], s.V[w] / s.den[w], static_cast<std::uint32_t>(s.prim[w]),
+      float t = s.t[w], u, v;
+      this->finish(s.prim[w], t, s.U[w], s.V[w], s.den[w], u, v);
+      emit_hit<Method>(job, i, t, u, v, static_cast<std::uint32_t>(s.prim[w]),
                Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
     }
   }

@@ -78,11 +78,10 @@ inline void write_miss(const HitView& h, std::size_t i) { write_hit(h, i, simd::
 
 // Ray i's outcome, as the job wants it written: with keep_closer (leaf calls) only a hit
 // that beats the (t, prim) already in the caller's arrays, ties to the lower prim, and
-// never a miss; so several leaf calls compose into the closest hit.
-inline void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uint32_t prim, std::uint32_t fan) {
-  const HitView& h = job.hits;
-  if (job.keep_closer && !(t < h.t[i] || (t == h.t[i] && prim < h.prim[i]))) return;
-  write_hit(h, i, t, u, v, prim, fan);
+// never a miss; so several leaf calls compose into the closest hit. (emit_hit, below,
+// also orders equal float t exactly for the exact_order methods.)
+inline bool beats_written(const HitView& h, std::size_t i, float t, std::uint32_t prim) {
+  return t < h.t[i] || (t == h.t[i] && prim < h.prim[i]);
 }
 inline void emit_miss(const Job& job, std::size_t i) {
   if (!job.keep_closer) write_miss(job.hits, i);
@@ -183,7 +182,104 @@ struct Best {
   }
 };
 
+// ---- exact ordering: methods with exact_order (triangle::Exact) ----
+// Their candidates carry t~ and a bound on |t~ - t| (in U). Two hits are ordered by the
+// bounds where those are apart, else exactly by Method::order_t; the closest one's t, u
+// and v come from Method::refine.
+template <class Method>
+inline constexpr bool exact_order = requires { requires Method::exact_order; };
+
+// Ray i of the job as the exact hooks take it (tnear and tfar clamped, as in the lanes).
+template <class Method>
+typename Method::ScalarRay scalar_ray(const RayView& r, std::size_t i) {
+  return {{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]}, clamp_tnear(r.tnear[i]),
+          clamp_tfar(r.tfar[i])};
+}
+
+// Rays in lanes, spilled for the hooks.
+template <class Method, class Arch>
+struct SpilledRays {
+  simd::LaneArray<Arch> v[8];
+  explicit SpilledRays(const simd::RayLanes<Arch>& r) {
+    for (int k = 0; k < 3; ++k) v[k] = simd::LaneArray<Arch>(r.o[k]), v[3 + k] = simd::LaneArray<Arch>(r.d[k]);
+    v[6] = simd::LaneArray<Arch>(r.tnear), v[7] = simd::LaneArray<Arch>(r.tfar);
+  }
+  typename Method::ScalarRay operator[](std::size_t j) const {
+    return {{v[0][j], v[1][j], v[2][j]}, {v[3][j], v[4][j], v[5][j]}, v[6][j], v[7][j]};
+  }
+};
+
+// The lanes where candidate (c, pid) beats best: the smaller exact t, ties to the lower
+// prim. ray_of(j) is lane j's ray.
+template <class Method, class Arch, class RayOf>
+typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Candidate<Arch>& c,
+                                     typename lanes<Arch>::I pid, const Best<Arch>& best, const Prepared& P,
+                                     RayOf&& ray_of) {
+  using M = typename lanes<Arch>::M;
+  // best.t = inf, best.U = 0 where there is no hit yet
+  const M sure = hit & (c.t + c.U < best.t - best.U);
+  const M unsure = hit & !sure & !(c.t - c.U > best.t + best.U);
+  if (simd::none(unsure)) return sure;
+  constexpr std::size_t W = lanes<Arch>::width;
+  bool lane[W], out[W];
+  alignas(64) std::int32_t p[W], q[W];
+  simd::store_mask_lanes<Arch>(lane, unsure);
+  simd::store_mask_lanes<Arch>(out, sure);
+  simd::store_int_lanes<Arch>(p, pid);
+  simd::store_int_lanes<Arch>(q, best.prim);
+  for (std::size_t j = 0; j < W; ++j) {
+    if (!lane[j]) continue;
+    if (q[j] < 0) {
+      out[j] = true;
+      continue;
+    }
+    const int order = Method::order_t(ray_of(j), P.head.data() + std::size_t(p[j]) * P.head_floats,
+                                      P.head.data() + std::size_t(q[j]) * P.head_floats);
+    out[j] = order < 0 || (order == 0 && p[j] < q[j]);
+  }
+  return simd::load_mask_lanes<Arch>(out);
+}
+
+// A hit's t, u and v, from Method::refine.
+template <class Method>
+void finish_lane(const Prepared& P, const typename Method::ScalarRay& ray, std::int32_t prim, float& t, float& u,
+                 float& v) {
+  Method::refine(ray, P.head.data() + std::size_t(prim) * P.head_floats, t, u, v);
+}
+
 // ---- layout (a): W rays in the lanes, each primitive broadcast in turn ----
+
+template <class Method>
+void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uint32_t prim, std::uint32_t fan) {
+  const HitView& h = job.hits;
+  if (job.keep_closer) {
+    bool closer = beats_written(h, i, t, prim);
+    // correctly rounded t keeps exact order but for equal floats: those are ordered exactly
+    // (when the written hit is one of this soup's primitives)
+    if constexpr (exact_order<Method>)
+      if (t == h.t[i] && h.prim[i] < job.prims->prims) {
+        const int order = Method::order_t(scalar_ray<Method>(job.rays, i), job.prims->head.data() + std::size_t(prim) * job.prims->head_floats,
+                                          job.prims->head.data() + std::size_t(h.prim[i]) * job.prims->head_floats);
+        closer = order < 0 || (order == 0 && prim < h.prim[i]);
+      }
+    if (!closer) return;
+  }
+  write_hit(h, i, t, u, v, prim, fan);
+}
+
+// The exact t, u, v of each lane's closest hit (u = v = 0 on a miss, as for the others).
+template <class Method, class Arch>
+[[gnu::noinline]] void finish_exact(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch>& best) {
+  auto s = best.spill();
+  const SpilledRays<Method, Arch> ray(rays);
+  for (std::size_t j = 0; j < lanes<Arch>::width; ++j) {
+    if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+    else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j]);
+  }
+  best.t = simd::load_lanes<Arch>(s.t);
+  best.U = simd::load_lanes<Arch>(s.U);
+  best.V = simd::load_lanes<Arch>(s.V);
+}
 
 // One packet against the primitives [first, last): closest hit (the Best per lane) or any hit.
 template <class Method, bool Cull, bool AnyHit, class Arch>
@@ -209,7 +305,13 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
       simd::Candidate<Arch> c;
       const M hit = Method::template test<Cull, Arch>(valid, rd, prim, P.key[p], c);
       // perform closest test: strict, so the lowest index wins a tie
-      const M closer = hit & (c.t < best.t);
+      M closer;
+      if constexpr (exact_order<Method>) {
+        closer = exact_closer<Method, Arch>(hit, c, I(static_cast<std::int32_t>(p)), best, P,
+                                            [&](std::size_t j) { return SpilledRays<Method, Arch>(lanes_in)[j]; });
+      } else {
+        closer = hit & (c.t < best.t);
+      }
       best.t = simd::select(closer, c.t, best.t);
       best.U = simd::select(closer, c.U, best.U);
       best.V = simd::select(closer, c.V, best.V);
@@ -217,9 +319,13 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
       best.prim = simd::select_int(closer, I(static_cast<std::int32_t>(p)), best.prim);
       if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
     }
-    // finalize: one division per ray for u and v (0/1 on a miss)
-    best.U = best.U / best.den;
-    best.V = best.V / best.den;
+    if constexpr (exact_order<Method>) {
+      finish_exact<Method, Arch>(P, lanes_in, best);
+    } else {
+      // finalize: one division per ray for u and v (0/1 on a miss)
+      best.U = best.U / best.den;
+      best.V = best.V / best.den;
+    }
   }
   return best;
 }
@@ -239,7 +345,7 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
     const auto s = best.spill();
     for (std::size_t j = 0; j < n; ++j)
       if (s.prim[j] < 0) emit_miss(job, idx[j]);
-      else emit_hit(job, idx[j], s.t[j], s.U[j], s.V[j], static_cast<std::uint32_t>(s.prim[j]),
+      else emit_hit<Method>(job, idx[j], s.t[j], s.U[j], s.V[j], static_cast<std::uint32_t>(s.prim[j]),
                 Method::reports_fan ? static_cast<std::uint32_t>(s.fan[j]) : 0u);
   }
 }

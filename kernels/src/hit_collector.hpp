@@ -14,14 +14,14 @@ struct HitCollector : TracerBase<Method_, Arch> {
   using Base::W, Base::P, Base::B, Base::rd;
   static constexpr bool any_hit = false;
 
+  using Base::ray;
   HitSink& sink;
-  std::size_t ray;
   // The drivers' stop and prune: never stop, and prune by tnear and tfar alone.
   static constexpr bool any = false;
   static constexpr float best_t = simd::inf;
 
   HitCollector(const Job& job, const Blocks& B_, std::size_t i, int key)
-      : Base(job, B_, i, key), sink(*job.sink), ray(i) {}
+      : Base(job, B_, i, key), sink(*job.sink) {}
 
   // Always false: a hit never narrows what the drivers search.
   bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = all_prims) {
@@ -53,11 +53,14 @@ struct HitCollector : TracerBase<Method_, Arch> {
     simd::store_lanes<Arch>(den, c.den);
     simd::store_int_lanes<Arch>(p, pid);
     if constexpr (Method::reports_fan) simd::store_int_lanes<Arch>(fan, c.fan);
-    for (std::size_t j = 0; j < W; ++j)
-      if (is_hit[j])
-        // u, v: the same division as BlockTracer::write, so the same bits
-        sink.add(ray, HitRecord{t[j], U[j] / den[j], V[j] / den[j], static_cast<std::uint32_t>(p[j]),
-                                Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u, is_front[j] ? 1 : -1});
+    for (std::size_t j = 0; j < W; ++j) {
+      if (!is_hit[j]) continue;
+      // t, u, v: the same finish as BlockTracer::write, so the same bits
+      float u, v;
+      this->finish(p[j], t[j], U[j], V[j], den[j], u, v);
+      sink.add(ray, HitRecord{t[j], u, v, static_cast<std::uint32_t>(p[j]),
+                              Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u, is_front[j] ? 1 : -1});
+    }
   }
 
   void write(const Job&, std::size_t) const { sink.end_ray(ray); }

@@ -5,11 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "polyhit/polygon/crossing.hpp"
-#include "polyhit/polygon/fan_barycentric.hpp"
-#include "polyhit/polygon/halfspace.hpp"
-#include "polyhit/polygon/winding.hpp"
-#include "polyhit/polygon/winding_angle.hpp"
+#include "methods.hpp"
 #include "convexity.hpp"
 #include "faces.hpp"
 #include "newell.hpp"
@@ -198,13 +194,7 @@ const detail::Prepared& PolygonSoup::prepared(PolygonTest test) const {
       geometry.push_back({polygon(f), {p.normal.x, p.normal.y, p.normal.z}, {p.centre.x, p.centre.y, p.centre.z},
                           p.length, p.axis, p.counter_clockwise});
     }
-    switch (test) {
-      case PolygonTest::winding_angle: pack_all<polygon::WindingAngle>(geometry, out); break;
-      case PolygonTest::winding: pack_all<polygon::Winding>(geometry, out); break;
-      case PolygonTest::crossing: pack_all<polygon::Crossing>(geometry, out); break;
-      case PolygonTest::halfspace: pack_all<polygon::Halfspace>(geometry, out); break;
-      case PolygonTest::fan_barycentric: pack_all<polygon::FanBarycentric>(geometry, out); break;
-    }
+    detail::with_method(test, [&]<class Method>() { pack_all<Method>(geometry, out); });
   });
   return out;
 }
@@ -212,14 +202,7 @@ const detail::Prepared& PolygonSoup::prepared(PolygonTest test) const {
 void PolygonSoup::prepare(PolygonTest test) const { (void)prepared(test); }
 
 std::size_t bytes_per_primitive(const PolygonSoup& soup, PolygonTest test) {
-  switch (test) {
-    case PolygonTest::winding_angle: return bytes_of<polygon::WindingAngle>(soup);
-    case PolygonTest::winding: return bytes_of<polygon::Winding>(soup);
-    case PolygonTest::crossing: return bytes_of<polygon::Crossing>(soup);
-    case PolygonTest::halfspace: return bytes_of<polygon::Halfspace>(soup);
-    case PolygonTest::fan_barycentric: return bytes_of<polygon::FanBarycentric>(soup);
-  }
-  return 0;
+  return detail::with_method(test, [&]<class Method>() { return bytes_of<Method>(soup); });
 }
 
 }  // namespace polyhit

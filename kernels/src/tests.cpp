@@ -2,26 +2,25 @@
 
 #include "polyhit/options.hpp"
 
+#include <string>
+
+#include "methods.hpp"
+
 namespace polyhit {
 
 std::string_view to_string(TriangleTest test) {
-  switch (test) {
-    case TriangleTest::barycentric: return "barycentric";
-    case TriangleTest::halfspace: return "halfspace";
-    case TriangleTest::moller_trumbore: return "moller_trumbore";
-    case TriangleTest::watertight: return "watertight";
-  }
+#define POLYHIT_TEST_NAME(name, Method) \
+  case TriangleTest::name: return #name;
+  switch (test) { POLYHIT_TRIANGLE_TESTS(POLYHIT_TEST_NAME) }
+#undef POLYHIT_TEST_NAME
   return "?";
 }
 
 std::string_view to_string(PolygonTest test) {
-  switch (test) {
-    case PolygonTest::winding_angle: return "winding_angle";
-    case PolygonTest::winding: return "winding";
-    case PolygonTest::crossing: return "crossing";
-    case PolygonTest::halfspace: return "halfspace";
-    case PolygonTest::fan_barycentric: return "fan_barycentric";
-  }
+#define POLYHIT_TEST_NAME(name, Method) \
+  case PolygonTest::name: return #name;
+  switch (test) { POLYHIT_POLYGON_TESTS(POLYHIT_TEST_NAME) }
+#undef POLYHIT_TEST_NAME
   return "?";
 }
 
@@ -68,5 +67,11 @@ Layout choose_layout(Layout requested, std::size_t ray_count, std::size_t prim_c
   const auto w = static_cast<std::size_t>(lanes);
   return ray_count < w && prim_count >= w ? Layout::primitive_lanes : Layout::ray_packets;
 }
+
+namespace detail {
+void unknown_test(const char* kind, int value) {
+  throw Error(std::string("unknown ") + kind + " test " + std::to_string(value));
+}
+}  // namespace detail
 
 }  // namespace polyhit

@@ -4,10 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "polyhit/triangle/barycentric.hpp"
-#include "polyhit/triangle/halfspace.hpp"
-#include "polyhit/triangle/moller_trumbore.hpp"
-#include "polyhit/triangle/watertight.hpp"
+#include "methods.hpp"
 #include "faces.hpp"
 #include "polyhit/triangulate.hpp"
 #include "scene_blocks.hpp"
@@ -101,12 +98,7 @@ const detail::Prepared& TriangleSoup::prepared(TriangleTest test) const {
   const int slot = static_cast<int>(test);
   detail::Prepared& out = cache_->prepared[slot];
   std::call_once(cache_->once[slot], [&] {
-    switch (test) {
-      case TriangleTest::barycentric: pack_all<triangle::Barycentric>(corners_, out); break;
-      case TriangleTest::halfspace: pack_all<triangle::Halfspace>(corners_, out); break;
-      case TriangleTest::moller_trumbore: pack_all<triangle::MollerTrumbore>(corners_, out); break;
-      case TriangleTest::watertight: pack_all<triangle::Watertight>(corners_, out); break;
-    }
+    detail::with_method(test, [&]<class Method>() { pack_all<Method>(corners_, out); });
   });
   return out;
 }
@@ -114,13 +106,7 @@ const detail::Prepared& TriangleSoup::prepared(TriangleTest test) const {
 void TriangleSoup::prepare(TriangleTest test) const { (void)prepared(test); }
 
 std::size_t bytes_per_primitive(TriangleTest test) {
-  switch (test) {
-    case TriangleTest::barycentric: return bytes_of<triangle::Barycentric>();
-    case TriangleTest::halfspace: return bytes_of<triangle::Halfspace>();
-    case TriangleTest::moller_trumbore: return bytes_of<triangle::MollerTrumbore>();
-    case TriangleTest::watertight: return bytes_of<triangle::Watertight>();
-  }
-  return 0;
+  return detail::with_method(test, [&]<class Method>() { return bytes_of<Method>(); });
 }
 
 }  // namespace polyhit

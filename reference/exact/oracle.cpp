@@ -224,7 +224,25 @@ std::uint32_t ulp_distance(float a, float b) {
   return static_cast<std::uint32_t>(std::min<std::int64_t>(d < 0 ? -d : d, std::numeric_limits<std::uint32_t>::max()));
 }
 
-RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ray& ray, bool cull) {
+// The exact test's tie rule, from its definition in the README: the sign of det(a, b, d)
+// (a, b relative to o) with the origin moved to o + e1 w1 + e2 w2, e2 << e1 -> 0, w1 and w2
+// the unit vectors of axes k+1 and k+2, k the first axis of largest |d_k|. The sign is
+// affine in the origin, so its e1 and e2 terms are the changes under o -> o + w1, o + w2.
+int perturbed_side(const V3& a, const V3& b, const V3& d, const Ray& ray) {
+  if (const int s = side(a, b, d)) return s;
+  const float dk[3] = {std::abs(ray.d.x), std::abs(ray.d.y), std::abs(ray.d.z)};
+  const int k = dk[1] > dk[0] ? (dk[2] > dk[1] ? 2 : 1) : (dk[2] > dk[0] ? 2 : 0);
+  const FT base = CGAL::determinant(a, b, d);
+  for (const int axis : {(k + 1) % 3, (k + 2) % 3}) {
+    const V3 w(axis == 0, axis == 1, axis == 2);
+    // moving o by w moves a and b (relative to o) by -w
+    const FT moved = CGAL::determinant(a - w, b - w, d);
+    if (const int s = CGAL::sign(moved - base)) return s;
+  }
+  return 0;
+}
+
+RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ray& ray, bool cull, Ties ties) {
   if (!ray_valid(ray)) return RayResult{false, {}, -1, false};
   const V3 o = vec(ray.o), d = vec(ray.d);
   std::vector<Candidate> found;
@@ -248,6 +266,10 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
     const V3 n = CGAL::cross_product(b - a, c - a);
     const FT nd = n * d;
     if (CGAL::is_zero(nd)) continue;  // parallel (and not in the plane): never met
+    if (ties == Ties::perturb && zeros > 0) {
+      const int p0 = perturbed_side(a, b, d, ray);
+      if (p0 == 0 || perturbed_side(b, c, d, ray) != p0 || perturbed_side(c, a, d, ray) != p0) continue;
+    }
     if (cull && CGAL::is_positive(nd)) continue;
     const FT t = (n * a) / nd;
     bool at_end = false;
@@ -256,11 +278,16 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
     const FT U = CGAL::determinant(b, c, d), V = CGAL::determinant(c, a, d), W = CGAL::determinant(a, b, d);
     const FT sum = U + V + W;
     Hit h{p, zeros == 0 ? Where::inside : (zeros == 1 ? Where::edge : Where::vertex), 0, to_float(t),
-          CGAL::to_double(V / sum), CGAL::to_double(W / sum), at_end, CGAL::is_negative(nd)};
+          // correctly rounded, not CGAL::to_double: its lazy interval can be many float ulps
+          // off a u near 0, where V is a cancellation of much larger terms
+          to_float(V / sum), to_float(W / sum), at_end, CGAL::is_negative(nd)};
     found.push_back({h, t});
   }
   RayResult result = finish(found);
   result.margin = margin;
+  // the tie rule decides boundary points; equal t goes to the lower prim and the range
+  // is inclusive, as for every test
+  if (ties == Ties::perturb) result.closest_is_tie = false;
   return result;
 }
 

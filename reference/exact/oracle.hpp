@@ -39,7 +39,7 @@ struct Hit {
   Where where;          // triangles: inside, edge or vertex; polygons: inside or edge (any boundary)
   int winding;          // polygons: the winding number about the line (0 on the boundary)
   float t;              // correctly rounded
-  double u, v;          // triangles: barycentrics of v1, v2 (rounded to double)
+  double u, v;          // triangles: barycentrics of v1, v2 (correctly rounded to float)
   bool t_at_range_end;  // t == tnear or t == tfar exactly
   bool front;           // d.n < 0
 };
@@ -64,7 +64,13 @@ struct RayResult {
 
 enum class FillRule { nonzero, even_odd };
 
-RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ray& ray, bool cull = false);
+// How boundary points are judged: flagged as ties (closest_is_tie; any answer there is
+// right), or decided by the exact test's symbolic perturbation (README, "The exact test"),
+// implemented here from its description alone.
+enum class Ties { flag, perturb };
+
+RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ray& ray, bool cull = false,
+                          Ties ties = Ties::flag);
 
 struct Polygon {
   std::vector<Vec3> vertices;

@@ -62,15 +62,17 @@ struct Row {
   Tally ours, embree;  // against the exact oracle
   double uv_abs_max = 0;
   std::size_t cross_isa_mismatch = 0, model_mismatch = 0, cracks = 0, double_hits = 0;
-  std::size_t clear_wrong = 0;  // wrong answers by polyhit, judged by the oracle, on clear rays
-  bool watertight_claimed = false, uv_reported = false, embree_compared = true;
+  std::size_t clear_wrong = 0;  // wrong answers by polyhit, judged by the oracle (counts_as_wrong)
+  bool watertight_claimed = false, uv_reported = false, embree_compared = true, exact = false;
   std::string skipped;
 
   double agreement() const { return judged ? double(judged_agree) / judged : 1.0; }
   bool failed() const {
     if (!skipped.empty()) return false;
+    // the exact test: t, u and v within 1 ulp of the exact values too
+    const bool imprecise = exact && (ours.ulp_quantiles()[2] > 1 || ours.uv_ulps_max > 1);
     return cross_isa_mismatch > 0 || model_mismatch > 0 || (watertight_claimed && (cracks > 0 || double_hits > 0)) ||
-           clear_wrong > 0;
+           clear_wrong > 0 || imprecise;
   }
 };
 // The sweeps' rule: no wrong answer by polyhit on a clear ray (margin and t gap >= 10^-4,
@@ -122,6 +124,7 @@ nlohmann::json to_json(const Row& r) {
   j["embree_vs_exact"] = tally(r.embree);
   const auto ulp = r.ours.ulp_quantiles();
   j["t_ulps"] = {{"median", ulp[0]}, {"p99", ulp[1]}, {"max", ulp[2]}};
+  j["uv_ulps_max"] = r.ours.uv_ulps_max;
   j["uv_abs_max"] = r.uv_reported ? nlohmann::json(r.uv_abs_max) : nlohmann::json(nullptr);
   j["cross_isa_mismatch"] = r.cross_isa_mismatch;
   j["model_mismatch"] = r.model_mismatch;
@@ -195,6 +198,7 @@ int run(const Args& a) {
           Row& r = table[{t.name, isa}];
           r.prims = a.prims, r.test = t.name, r.isa = std::string(to_string(isa)), r.workload = wl;
           r.uv_reported = t.reports_uv && !t.polygon;
+          r.exact = t.exact;
           r.embree_compared = embree_complete;
           if (!refusal.empty()) {
             r.skipped = "the test refuses this scene: " + refusal;
@@ -214,14 +218,14 @@ int run(const Args& a) {
             r.cross_isa_mismatch += !ours.same(scalar, i);
             const bool oh = ours.hit(i), eh = emb.hit(i);
             r.ours_hits += oh, r.embree_hits += eh;
-            const Verdict vo = r.ours.add(tr, oh, ours.prim[i], ours.t[i]);
+            const Verdict vo = r.ours.add(tr, oh, ours.prim[i], ours.t[i], &ours.u[i], &ours.v[i]);
             const Verdict ve = r.embree.add(tr, eh, emb.prim[i], emb.t[i]);
             const bool same = oh == eh && (!oh || ours.prim[i] == emb.prim[i]);
             r.agree += same;
             // agreement on clear rays, where a disagreement the oracle settles for polyhit
             // (Embree wrong, polyhit right) does not count against it
             if (vo != Verdict::tie && tr.clear) r.judged += 1, r.judged_agree += same || (vo == Verdict::right);
-            r.clear_wrong += tr.clear && vo != Verdict::right && vo != Verdict::tie;
+            r.clear_wrong += counts_as_wrong(t, tr, vo);
             if (!same) {
               if (vo == Verdict::tie) ++r.boundary;
               else if (vo == Verdict::right) ++r.ours_right;

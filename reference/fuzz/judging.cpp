@@ -1,5 +1,6 @@
 #include "judging.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstdio>
 
@@ -24,7 +25,8 @@ std::vector<TestRef> tests_for(bool polygons, const std::string& which) {
   std::vector<TestRef> out;
   if (!polygons) {
     for (TriangleTest t : all_triangle_tests)
-      out.push_back({std::string(to_string(t)), false, int(t), t == TriangleTest::watertight, true});
+      out.push_back({std::string(to_string(t)), false, int(t),
+                     t == TriangleTest::watertight || t == TriangleTest::exact, true, t == TriangleTest::exact});
   } else {
     for (PolygonTest t : all_polygon_tests)
       out.push_back({std::string(to_string(t)), true, int(t), t == PolygonTest::winding, reports_barycentrics(t)});
@@ -163,6 +165,15 @@ Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& s
       tris.push_back({v[0], v[1], v[2]});
     }
     o.nonzero = judge_rays(rays.size(), threads, [&](std::size_t i) { return exact::trace_triangles(tris, exact_ray(i)); });
+    // the tie rule only changes rays whose closest hit is a tie (a boundary point, t at a
+    // range end, or equal t): elsewhere that hit comes first in both
+    o.perturbed = judge_rays(rays.size(), threads, [&](std::size_t i) {
+      if (!o.nonzero[i].tie) return exact::RayResult{};
+      return exact::trace_triangles(tris, exact_ray(i), false, exact::Ties::perturb);
+    });
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      if (!o.nonzero[i].tie) o.perturbed[i] = o.nonzero[i];
+      else o.perturbed[i].crossings = o.nonzero[i].crossings, o.perturbed[i].clear = false;
     return o;
   }
   std::vector<exact::Polygon> polys;
@@ -188,17 +199,28 @@ Verdict classify(const Truth& truth, bool hit, std::uint32_t prim) {
   return Verdict::right;
 }
 
+bool counts_as_wrong(const TestRef& t, const Truth& truth, Verdict v) {
+  if (t.exact) return v != Verdict::right;
+  return truth.clear && v != Verdict::right && v != Verdict::tie;
+}
+
 const char* to_string(Verdict v) {
   static const char* names[] = {"right", "false_hit", "false_miss", "wrong_prim", "tie"};
   return names[int(v)];
 }
 
-Verdict Tally::add(const Truth& truth, bool hit, std::uint32_t prim, float t) {
-  const Verdict v = classify(truth, hit, prim);
+Verdict Tally::add(const Truth& truth, bool hit, std::uint32_t prim, float t, const float* u, const float* v) {
+  const Verdict verdict = classify(truth, hit, prim);
   ++rays;
-  false_hit += v == Verdict::false_hit, false_miss += v == Verdict::false_miss, wrong_prim += v == Verdict::wrong_prim;
-  if (hit && truth.hit && !truth.tie && prim == truth.prim) ulps.push_back(exact::ulp_distance(t, truth.t));
-  return v;
+  false_hit += verdict == Verdict::false_hit, false_miss += verdict == Verdict::false_miss,
+      wrong_prim += verdict == Verdict::wrong_prim;
+  if (hit && truth.hit && !truth.tie && prim == truth.prim) {
+    ulps.push_back(exact::ulp_distance(t, truth.t));
+    if (u && v)
+      uv_ulps_max = std::max({uv_ulps_max, exact::ulp_distance(*u, static_cast<float>(truth.u)),
+                              exact::ulp_distance(*v, static_cast<float>(truth.v))});
+  }
+  return verdict;
 }
 
 std::array<std::uint32_t, 3> Tally::ulp_quantiles() const {

@@ -54,6 +54,7 @@ struct TestRef {
   int id;           // TriangleTest or PolygonTest
   bool watertight;  // documented to partition shared edges and vertices
   bool reports_uv;
+  bool exact = false;  // TriangleTest::exact: judged on every ray, by the oracle with its tie rule
   bool even_odd() const { return polygon && id == int(PolygonTest::crossing); }
 };
 std::vector<TestRef> tests_for(bool polygons, const std::string& which);  // "all" or one name
@@ -104,9 +105,13 @@ void count_claims(const Truth& truth, int claims, std::size_t& cracks, std::size
 
 // The oracle over a whole case: the nonzero rule (triangles; winding tests), and for
 // polygons also the even-odd rule (the crossing test).
+// For triangles also `perturbed`: the exact test's tie rule (exact::Ties::perturb) decides
+// the boundary rays, so none is a tie.
 struct Oracle {
-  std::vector<Truth> nonzero, even_odd;
-  const std::vector<Truth>& for_test(const TestRef& t) const { return t.even_odd() ? even_odd : nonzero; }
+  std::vector<Truth> nonzero, even_odd, perturbed;
+  const std::vector<Truth>& for_test(const TestRef& t) const {
+    return t.exact ? perturbed : (t.even_odd() ? even_odd : nonzero);
+  }
 };
 Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& soup, unsigned threads);
 
@@ -114,12 +119,19 @@ enum class Verdict { right, false_hit, false_miss, wrong_prim, tie };
 Verdict classify(const Truth& truth, bool hit, std::uint32_t prim);
 const char* to_string(Verdict v);
 
+// The rule polyhit is held to (fuzz and sweeps): no wrong answer on a clear ray (margin
+// and t gap >= 10^-4), where rounding cannot decide; and for the exact test, none on
+// any ray.
+bool counts_as_wrong(const TestRef& t, const Truth& truth, Verdict v);
+
 // Wrong decisions against the oracle, and the t error of the right ones.
 struct Tally {
   std::size_t rays = 0, false_hit = 0, false_miss = 0, wrong_prim = 0;
   std::vector<std::uint32_t> ulps;
-  // Counts the verdict; returns it.
-  Verdict add(const Truth& truth, bool hit, std::uint32_t prim, float t);
+  std::uint32_t uv_ulps_max = 0;  // of u and v against the oracle's (rounded to float), on right hits
+  // Counts the verdict; returns it. u and v are compared when given.
+  Verdict add(const Truth& truth, bool hit, std::uint32_t prim, float t, const float* u = nullptr,
+              const float* v = nullptr);
   std::size_t wrong() const { return false_hit + false_miss + wrong_prim; }
   std::array<std::uint32_t, 3> ulp_quantiles() const;  // median, p99, max
 };

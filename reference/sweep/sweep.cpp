@@ -39,6 +39,7 @@ struct Record {
   double ns_per_test = -1;
   std::vector<double> angle_error;  // winding_angle: |sum - 2 pi round(sum / 2 pi)| per ray, in radians
   bool exactly_concave = false, default_refuses = false, has_flags = false;
+  bool exact = false;  // the exact test: held to every ray, and to 1 ulp
 };
 
 // Nanoseconds per ray-primitive test of `run` (which makes `tests` of them): best of three.
@@ -56,12 +57,13 @@ double ns_per_test(std::size_t tests, Run&& run) {
 bool has_nan(const Results& r, std::size_t i) { return std::isnan(r.t[i]) || std::isnan(r.u[i]) || std::isnan(r.v[i]); }
 
 // Counts the results of rays [0, n) into the record, against the oracle.
-void tally(Record& rec, const Results& res, const std::vector<Truth>& truth, const std::vector<int>* claimed) {
+void tally(Record& rec, const TestRef& test, const Results& res, const std::vector<Truth>& truth,
+           const std::vector<int>* claimed) {
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const Truth& tr = truth[i];
-    const Verdict v = rec.tally.add(tr, res.hit(i), res.prim[i], res.t[i]);
+    const Verdict v = rec.tally.add(tr, res.hit(i), res.prim[i], res.t[i], &res.u[i], &res.v[i]);
     rec.hits += res.hit(i);
-    rec.clear_wrong += tr.clear && v != Verdict::right && v != Verdict::tie;
+    rec.clear_wrong += fuzz::counts_as_wrong(test, tr, v);
     rec.nan_outputs += has_nan(res, i);
     if (claimed) fuzz::count_claims(tr, (*claimed)[i], rec.cracks, rec.double_hits);
   }
@@ -69,14 +71,14 @@ void tally(Record& rec, const Results& res, const std::vector<Truth>& truth, con
 }
 
 // A reproducer for every clear wrong answer: on the scalar path, or where an ISA differs from it.
-void write_clear_wrong(fuzz::Repro& repro, bool polygons, const std::string& test, Isa isa, const std::string& where,
+void write_clear_wrong(fuzz::Repro& repro, bool polygons, const TestRef& test, Isa isa, const std::string& where,
                        const fuzz::Case& c, const std::vector<Truth>& truth, const Results& ours, const Results& scalar) {
   if (!repro.enabled()) return;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const Verdict v = fuzz::classify(truth[i], ours.hit(i), ours.prim[i]);
-    if (!truth[i].clear || v == Verdict::right || v == Verdict::tie) continue;
+    if (!fuzz::counts_as_wrong(test, truth[i], v)) continue;
     if (isa != Isa::scalar && ours.same(scalar, i)) continue;
-    repro.write(polygons ? "polygons" : "triangles", test, std::string(to_string(isa)), where, c.rays, i, c.mesh,
+    repro.write(polygons ? "polygons" : "triangles", test.name, std::string(to_string(isa)), where, c.rays, i, c.mesh,
                 truth[i], ours.prim[i], v);
   }
 }
@@ -155,7 +157,14 @@ std::vector<std::string> violations(const std::vector<Record>& records) {
     if (r.cross_isa_mismatch) out.push_back(where + std::to_string(r.cross_isa_mismatch) + " results differ from scalar");
     if (r.model_mismatch)
       out.push_back(where + std::to_string(r.model_mismatch) + " results differ between scene models");
-    const bool partitions = (r.sweep == "shared-edges" && r.test == "watertight") ||
+    if (r.exact) {
+      if (r.clear_wrong) out.push_back(where + std::to_string(r.clear_wrong) + " wrong answers");
+      const auto ulp = r.tally.ulp_quantiles();
+      if (ulp[2] > 1 || r.tally.uv_ulps_max > 1)
+        out.push_back(where + "t within " + std::to_string(ulp[2]) + " ulps, u and v within " +
+                      std::to_string(r.tally.uv_ulps_max) + ": more than 1 ulp from exact");
+    }
+    const bool partitions = (r.sweep == "shared-edges" && (r.test == "watertight" || r.test == "exact")) ||
                             (r.sweep == "poly-shared-edges" && r.test == "winding");
     if (partitions && (r.cracks || r.double_hits))
       out.push_back(where + std::to_string(r.cracks) + " cracks, " + std::to_string(r.double_hits) + " double hits");
@@ -270,8 +279,9 @@ int run(const Args& a) {
             r.model_mismatch += fuzz::model_mismatches(soup, t, rays, ours, model, isa, threads);
             std::vector<int> claimed;
             if (claims) claimed = fuzz::claims(c.mesh, t, rays, isa, threads);
-            tally(r, ours, oracle.for_test(t), claims ? &claimed : nullptr);
-            write_clear_wrong(repro, polygons, t.name, isa, name + "/" + p.label, c, oracle.for_test(t), ours, scalar);
+            tally(r, t, ours, oracle.for_test(t), claims ? &claimed : nullptr);
+            r.exact = t.exact;
+            write_clear_wrong(repro, polygons, t, isa, name + "/" + p.label, c, oracle.for_test(t), ours, scalar);
             r.angle_error.insert(r.angle_error.end(), angles.begin(), angles.end());
             if (p.timed)  // one thread
               r.ns_per_test = ns_per_test(n * c.mesh.faces(), [&] { fuzz::run_test(soup, t, rays, ours, isa, 1); });
@@ -295,7 +305,7 @@ int run(const Args& a) {
             claimed = fuzz::claims(c.mesh, rays, 1, [&](const scenes::Mesh& one, const RayView& r1, std::span<std::uint8_t> out) {
               embree::Scene(one, shape, mode).occluded(r1, out, embree::Api::sixteen);
             });
-          tally(r, emb, oracle.nonzero, claims ? &claimed : nullptr);
+          tally(r, TestRef{test, polygons, -1, false, false}, emb, oracle.nonzero, claims ? &claimed : nullptr);
           if (p.timed)
             r.ns_per_test = ns_per_test(n * c.mesh.faces(), [&] { scene.intersect(rays, emb.view(0, n), embree::Api::sixteen); });
         }

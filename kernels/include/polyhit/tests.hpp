@@ -7,26 +7,39 @@
 
 namespace polyhit {
 
-enum class TriangleTest {
-  barycentric,      // lecture method 4: lambda_i = signed area ratios after the ray-plane step
-  halfspace,        // lecture method 3: 2D edge functions on the plane of the normal's two largest axes
-  moller_trumbore,  // Moller & Trumbore 1997, in the triple-product form with a precomputed normal
-  watertight,       // Woop, Benthin & Wald 2013, with an exact tie rule on edges and vertices
-};
+// The registry: every test, once. X(name, Method) is its enum value and CLI spelling, and
+// its method type in polyhit::triangle or polyhit::polygon (kernels/src/methods.hpp maps one
+// to the other, and includes the method's header). Adding a test is its header, one line
+// here and its #include there; the enum, the names, the lists and every dispatch follow.
+#define POLYHIT_TRIANGLE_TESTS(X)                                                                      \
+  X(barycentric, Barycentric)         /* lecture method 4: signed area ratios after the ray-plane step */ \
+  X(halfspace, Halfspace)             /* lecture method 3: 2D edge functions on the normal's best plane */ \
+  X(moller_trumbore, MollerTrumbore)  /* Moller & Trumbore 1997, triple products, precomputed normal */    \
+  X(watertight, Watertight)           /* Woop, Benthin & Wald 2013, exact tie rule on edges and vertices */ \
+  X(exact, Exact)                     /* the decisions of real arithmetic: float filter, then GMP */
 
-enum class PolygonTest {
-  winding_angle,    // lecture method 1: sum of signed angles, nonzero rule
-  winding,          // signed crossing count in the ray's sheared space, nonzero rule, watertight
-  crossing,         // lecture method 2: +x ray crossings after dropping the dominant axis, even-odd
-  halfspace,        // lecture method 3 on every edge; convex polygons only
-  fan_barycentric,  // lecture method 4 on the fan from vertex 0; convex polygons only
-};
+#define POLYHIT_POLYGON_TESTS(X)                                                                        \
+  X(winding_angle, WindingAngle)      /* lecture method 1: sum of signed angles, nonzero rule */            \
+  X(winding, Winding)                 /* signed crossings in the ray's sheared space, nonzero, watertight */ \
+  X(crossing, Crossing)               /* lecture method 2: +x crossings without the dominant axis, even-odd */ \
+  X(halfspace, Halfspace)             /* lecture method 3 on every edge; convex polygons only */            \
+  X(fan_barycentric, FanBarycentric)  /* lecture method 4 on the fan from vertex 0; convex polygons only */
 
-inline constexpr std::array all_triangle_tests{TriangleTest::barycentric, TriangleTest::halfspace,
-                                               TriangleTest::moller_trumbore, TriangleTest::watertight};
-inline constexpr std::array all_polygon_tests{PolygonTest::winding_angle, PolygonTest::winding,
-                                              PolygonTest::crossing, PolygonTest::halfspace,
-                                              PolygonTest::fan_barycentric};
+#define POLYHIT_TEST_ENUM_VALUE(name, Method) name,
+#define POLYHIT_TEST_LIST_ITEM(name, Method) Test::name,
+enum class TriangleTest { POLYHIT_TRIANGLE_TESTS(POLYHIT_TEST_ENUM_VALUE) };
+enum class PolygonTest { POLYHIT_POLYGON_TESTS(POLYHIT_TEST_ENUM_VALUE) };
+
+inline constexpr auto all_triangle_tests = [] {
+  using Test = TriangleTest;
+  return std::array{POLYHIT_TRIANGLE_TESTS(POLYHIT_TEST_LIST_ITEM)};
+}();
+inline constexpr auto all_polygon_tests = [] {
+  using Test = PolygonTest;
+  return std::array{POLYHIT_POLYGON_TESTS(POLYHIT_TEST_LIST_ITEM)};
+}();
+#undef POLYHIT_TEST_ENUM_VALUE
+#undef POLYHIT_TEST_LIST_ITEM
 
 std::string_view to_string(TriangleTest test);
 std::string_view to_string(PolygonTest test);

@@ -1,0 +1,66 @@
+// polyhit/method.hpp: what an intersection method is, as C++20 concepts.
+//
+// A method is a struct of static members, written once over lanes<Arch> (simd/lanes.hpp):
+//   buckets_rays_by_axis  the drivers hand it packets whose rays share one ray_axis_key
+//   groups_prims_by_axis  pack() returns a per-primitive key that test() is given
+//   reports_fan           test() sets Candidate::fan (polygons: the fan triangle)
+//   prepare(ray, key)     per-ray set-up, hoisted out of the primitive loop
+//   pack(...)             the primitive's floats, once per soup; returns its key
+//   test<Cull, Arch>(valid, ray data, fetch, key, candidate)
+//                         the lanes that hit, with t, U, V, den (u = U/den) in candidate
+// The fetch is how a body reads the packed floats: fetch(field) for the fixed fields,
+// fetch.slot(i, field) for vertex i's (polygons), fetch.max_count() and fetch.live(i).
+// The drivers provide one per layout (a primitive broadcast, or a primitive per lane).
+// Registering a method is one line in polyhit/tests.hpp.
+#pragma once
+
+#include <array>
+#include <concepts>
+
+#include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit {
+
+namespace simd {
+// The fetch interface, as a type the concepts can call a body with (never defined).
+template <class Arch>
+struct FetchArchetype {
+  typename lanes<Arch>::F operator()(int field) const;
+  typename lanes<Arch>::F slot(int i, int field) const;
+  int max_count() const;
+  typename lanes<Arch>::M live(int i) const;
+};
+}  // namespace simd
+
+template <class M>
+concept IntersectionMethod =
+    requires(const simd::RayLanes<simd::scalar_arch>& ray, const simd::FetchArchetype<simd::scalar_arch>& fetch,
+             simd::Candidate<simd::scalar_arch>& hit) {
+      { M::buckets_rays_by_axis } -> std::convertible_to<bool>;
+      { M::groups_prims_by_axis } -> std::convertible_to<bool>;
+      { M::reports_fan } -> std::convertible_to<bool>;
+      M::prepare(ray, 0);
+      { M::template test<false, simd::scalar_arch>(true, M::prepare(ray, 0), fetch, 0, hit) } -> std::same_as<bool>;
+      { M::template test<true, simd::scalar_arch>(true, M::prepare(ray, 0), fetch, 0, hit) } -> std::same_as<bool>;
+    };
+
+// A triangle method packs field_count floats per triangle from its three corners.
+template <class M>
+concept TriangleMethod = IntersectionMethod<M> && requires(const std::array<Vec3, 3>& corners, float* out) {
+  { M::field_count } -> std::convertible_to<int>;
+  { M::pack(corners, out) } -> std::same_as<int>;
+};
+
+// A polygon method packs head_count floats per polygon, and slot_count per vertex
+// (slot n repeats vertex 0, so edge i is slots i and i + 1).
+template <class M>
+concept PolygonMethod =
+    IntersectionMethod<M> && requires(const polygon::Geometry& g, float* head, float* slots) {
+      { M::head_count } -> std::convertible_to<int>;
+      { M::slot_count } -> std::convertible_to<int>;
+      { M::pack(g, head, slots) } -> std::same_as<int>;
+    };
+
+}  // namespace polyhit

@@ -1,0 +1,187 @@
+// polyhit/triangle/exact.hpp: TriangleTest::exact, the decisions of real arithmetic.
+//
+// Definition. o, d, tnear, tfar and the vertices are taken as exact real numbers. With
+// A_i = v_i - o, the ray's line passes edge a -> b on the side given by the sign of
+//   s(a, b) = det(a - o, b - o, d),
+// and the ray hits when s(v0, v1), s(v1, v2), s(v2, v0) share one sign (the line meets
+// the triangle) and tnear <= t <= tfar for the exact t = det(A0, A1, A2) / (N.d),
+// N = (v1 - v0) x (v2 - v0). A plane parallel to d (N.d = 0), and so a zero-area
+// triangle, is a miss. With culling, only d.N < 0 (a front face) is kept.
+//
+// Tie rule. Where some s is exactly 0 (the line through an edge or a vertex), the signs
+// are those of the line moved by o -> o + e1 w1 + e2 w2, with 0 < e2 << e1 -> 0, where w1
+// and w2 are the unit vectors of axes k+1 and k+2 (mod 3) and k is the first axis of
+// largest |d_k|. For edge e = b - a that makes the sign the first nonzero of
+//   s(a, b),  -(e x d)[k+1],  -(e x d)[k+2],
+// and the last two are not both zero unless e is parallel to d (then so is the plane).
+// It is one translation of one line, the same for every triangle, so a shared edge has
+// exactly opposite signs in its two triangles and a line crossing a closed mesh at an
+// edge or vertex is claimed by exactly one triangle. t is the unperturbed exact t;
+// tnear and tfar are inclusive.
+//
+// Closest hit: the smallest exact t; equal exact t goes to the lower prim index. The
+// output t, u and v (barycentrics of v1 and v2) are each correctly rounded (so also
+// faithful, one of the two floats around the exact value), the same bits on every ISA,
+// layout and model.
+//
+// How. A float filter decides almost every lane; the rest go to exact_lane::decide (a
+// double filter, then GMP). The filter's bound, from Shewchuk (1997), "Adaptive Precision
+// Floating-Point Arithmetic and Fast Robust Geometric Predicates", section 4.3: a 3x3
+// determinant whose rows are rounded differences of floats, expanded by minors, is
+// within (7 + 56u) u P of exact (u = 2^-24), P its permanent (the same sum over absolute
+// values). With M the largest |component| of the three rounded A_i,
+//   s's P <= 2 |d|_1 M^2,   T's P <= 6 M^3,
+// so |s~ - s| <= B = 2^-20 |d|_1 M^2 and |T~ - T| <= 2^-18 M^3, and 2^-140 (|d|_1 + 1)
+// and 2^-140 (M + 1) more cover gradual underflow (at most 9 products, each off by
+// <= 2^-150 absolutely, then scaled by at most |d|_1 or M). den~ = s01~ + s12~ + s20~ adds
+// two roundings: |den~ - den| <= D = 3B + 2^-22 |den~| when the s share a sign. Then
+// t~ = T~ / |den~| (with den's sign) is within 2 (E_T + |t~| D) / |den~| + 2^-23 |t~| of t
+// when 2D < |den~|; doubling the slack on that covers the roundings of the comparisons
+// t~ +- err against tnear, tfar and other hits. The bound holds without overflow, which
+// M <= 2^40 and B <= 2^100 ensure (every product stays below 2^121); a lane outside them,
+// or within its bound of a decision, is decided by exact_lane.
+//
+// Candidates carry t~ and its bound (in Candidate::U); the drivers order two hits whose
+// bounds overlap exactly (exact_lane::compare_t) and refine the winner's t, u, v once per
+// ray (exact_lane::refine).
+#pragma once
+
+#include <array>
+
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/triangle/exact_lane.hpp"
+#include "polyhit/types.hpp"
+
+namespace polyhit::triangle {
+
+struct Exact {
+  // Stored per triangle: the three vertices, as given.
+  enum Field { v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z, field_count };
+  static constexpr bool buckets_rays_by_axis = false;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = false;
+  // The drivers order hits with order_t and finish the closest with refine (see above).
+  static constexpr bool exact_order = true;
+  using ScalarRay = exact_lane::Ray;
+
+  static int pack(const std::array<Vec3, 3>& p, float* out) {
+    const float values[field_count] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
+    for (int i = 0; i < field_count; ++i) out[i] = values[i];
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    using F = typename simd::lanes<Arch>::F;
+    simd::RayLanes<Arch> ray;
+    F s_scale;  // 2^-20 |d|_1: B = s_scale M^2 + s_floor
+    F s_floor;  // 2^-140 (|d|_1 + 1)
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) {
+    using F = typename simd::lanes<Arch>::F;
+    const F l1 = simd::abs(ray.d[0]) + simd::abs(ray.d[1]) + simd::abs(ray.d[2]);
+    return {ray, l1 * F(0x1p-20f), (l1 + F(1.f)) * F(0x1p-140f)};
+  }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int /*prim_axis*/, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    const auto& r = rd.ray;
+    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    hit.t = F(simd::inf), hit.U = F(0.f);
+
+    // the vertices relative to the origin, and the largest magnitude among them
+    F a[3][3];
+    F m(0.f);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) a[i][k] = prim(v0x + 3 * i + k) - r.o[k], m = max(m, simd::abs(a[i][k]));
+
+    // the edge signs s01, s12, s20 as d . (A_i x A_j)
+    const auto cross_dot = [](const F (&x)[3], const F (&y)[3], const F (&z)[3]) {
+      return z[0] * (x[1] * y[2] - x[2] * y[1]) + z[1] * (x[2] * y[0] - x[0] * y[2]) + z[2] * (x[0] * y[1] - x[1] * y[0]);
+    };
+    const F s01 = cross_dot(a[0], a[1], r.d), s12 = cross_dot(a[1], a[2], r.d), s20 = cross_dot(a[2], a[0], r.d);
+    const F m2 = m * m;
+    const F bound = m2 * rd.s_scale + rd.s_floor;
+    const M in_range = (m <= F(0x1p40f)) & (bound <= F(0x1p100f));  // false for inf
+    const F nbound = simd::negate(bound);
+    const M pos = (s01 > bound) & (s12 > bound) & (s20 > bound);
+    const M neg = (s01 < nbound) & (s12 < nbound) & (s20 < nbound);
+    const M some_pos = (s01 > bound) | (s12 > bound) | (s20 > bound);
+    const M some_neg = (s01 < nbound) | (s12 < nbound) | (s20 < nbound);
+    // a front face has d.N < 0, so all three negative; a certain positive sign rules it out
+    const M edges_hit = in_range & (Cull ? neg : (pos | neg));
+    const M edges_miss = in_range & (Cull ? some_pos : (some_pos & some_neg));
+    M unsure = valid & !edges_hit & !edges_miss;
+    M accept = valid & edges_hit;
+
+    if (simd::any(accept)) {
+      // depth: t~ = T~ / den~ and its bound (see above)
+      const F T = cross_dot(a[0], a[1], a[2]);
+      const F den = s01 + s12 + s20;
+      const F aden = simd::abs(den);
+      const F t_bound = m2 * m * F(0x1p-18f) + (m + F(1.f)) * F(0x1p-140f);
+      const F den_bound = bound * F(3.f) + aden * F(0x1p-22f);
+      const F inv = F(1.f) / aden;
+      const F t = simd::xorsign(T, den) * inv;
+      const F at = simd::abs(t);
+      const F err = (t_bound + at * den_bound) * inv * F(2.02f) + at * F(0x1p-21f);
+      const M sure = den_bound * F(2.f) < aden;
+      const M inside = (t - err >= r.tnear) & (t + err <= r.tfar);
+      const M outside = (t + err < r.tnear) | (t - err > r.tfar);
+      unsure = unsure | (accept & !(sure & (inside | outside)));
+      accept = accept & sure & inside;
+      hit.t = t;
+      hit.U = err;
+    }
+    if (simd::any(unsure)) decide_lanes<Cull, Arch>(unsure, r, prim, accept, hit);
+    hit.V = F(0.f);
+    hit.den = F(1.f);
+    return accept;
+  }
+
+  // Lane by lane, for the lanes in `which`: exact_lane::decide. Rare on any but
+  // adversarial rays, and kept out of the loop it would otherwise be flattened into.
+  template <bool Cull, class Arch, class Fetch>
+  [[gnu::noinline]] static void decide_lanes(typename simd::lanes<Arch>::M which, const simd::RayLanes<Arch>& r,
+                                             const Fetch& prim, typename simd::lanes<Arch>::M& accept,
+                                             simd::Candidate<Arch>& hit) {
+    constexpr std::size_t W = simd::lanes<Arch>::width;
+    bool lane[W], out[W];
+    simd::store_mask_lanes<Arch>(lane, which);
+    simd::store_mask_lanes<Arch>(out, accept);
+    simd::LaneArray<Arch> ray[8], v[field_count];
+    for (int k = 0; k < 3; ++k) ray[k] = simd::LaneArray<Arch>(r.o[k]), ray[3 + k] = simd::LaneArray<Arch>(r.d[k]);
+    ray[6] = simd::LaneArray<Arch>(r.tnear), ray[7] = simd::LaneArray<Arch>(r.tfar);
+    for (int f = 0; f < field_count; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
+    simd::LaneArray<Arch> t(hit.t), err(hit.U);
+    for (std::size_t j = 0; j < W; ++j) {
+      if (!lane[j]) continue;
+      float tri[field_count];
+      for (int f = 0; f < field_count; ++f) tri[f] = v[f][j];
+      const exact_lane::Decision d = exact_lane::decide(lane_ray<Arch>(ray, j), tri, Cull);
+      out[j] = d.hit, t[j] = d.t, err[j] = d.t_err;
+    }
+    accept = simd::load_mask_lanes<Arch>(out);
+    hit.t = t.get();
+    hit.U = err.get();
+  }
+
+  template <class Arch>
+  static exact_lane::Ray lane_ray(const simd::LaneArray<Arch> (&ray)[8], std::size_t j) {
+    return {{ray[0][j], ray[1][j], ray[2][j]}, {ray[3][j], ray[4][j], ray[5][j]}, ray[6][j], ray[7][j]};
+  }
+
+  // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output.
+  static int order_t(const exact_lane::Ray& ray, const float* a, const float* b) {
+    return exact_lane::compare_t(ray, a, b);
+  }
+  static void refine(const exact_lane::Ray& ray, const float* prim, float& t, float& u, float& v) {
+    exact_lane::refine(ray, prim, t, u, v);
+  }
+};
+
+}  // namespace polyhit::triangle

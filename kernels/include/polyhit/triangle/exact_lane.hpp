@@ -1,0 +1,33 @@
+// polyhit/triangle/exact_lane.hpp: the scalar, exact half of TriangleTest::exact, for the
+// lanes its float filter cannot certify, and for the final hit's t, u and v. Defined in
+// kernels/src/exact_triangle.cpp (a double filter with Shewchuk's bound, then GMP), in a
+// translation unit without ISA flags, so every ISA's kernel gets the same answers.
+//
+// The definition these functions decide, and its tie rule, are in triangle/exact.hpp.
+#pragma once
+
+namespace polyhit::triangle::exact_lane {
+
+// One ray, as floats taken exactly (tnear and tfar already clamped to finite values).
+struct Ray {
+  float o[3], d[3], tnear, tfar;
+};
+
+// One lane's answer: hit, and for a hit a float t with |t - exact t| <= t_err.
+struct Decision {
+  bool hit;
+  float t, t_err;
+};
+
+// The triangle v[0..8] = (v0, v1, v2): does the ray hit it (front faces only with cull)?
+Decision decide(const Ray& ray, const float* v, bool cull);
+
+// The sign of t_a - t_b, exactly, for two triangles the ray hits.
+int compare_t(const Ray& ray, const float* va, const float* vb);
+
+// The hit's t, u and v (barycentrics of v1 and v2), each correctly rounded (to nearest,
+// ties to even), which is stronger than the faithful rounding the test promises and keeps
+// float order consistent with exact order: t_a < t_b exactly gives float t_a <= t_b.
+void refine(const Ray& ray, const float* v, float& t, float& u, float& w);
+
+}  // namespace polyhit::triangle::exact_lane

@@ -30,11 +30,11 @@ from matplotlib.lines import Line2D  # noqa: E402
 import ratios  # noqa: E402
 
 ADVERSARIAL = ("edge", "vertex", "grazing", "far")
-TRI_TESTS = ("barycentric", "halfspace", "moller_trumbore", "watertight")
+TRI_TESTS = ("barycentric", "halfspace", "moller_trumbore", "watertight", "exact")
 POLY_TESTS = ("winding_angle", "winding", "crossing", "halfspace", "fan_barycentric")
 ISA_MARKERS = {"scalar": "o", "sse4_2": "s", "avx2": "^", "avx512": "D"}
 COLOURS = {t: c for t, c in zip(TRI_TESTS + POLY_TESTS[:3] + ("fan_barycentric",),
-                                ("tab:blue", "tab:orange", "tab:green", "tab:red",
+                                ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:cyan",
                                  "tab:purple", "tab:brown", "tab:pink", "tab:olive"))}
 COLOURS.update({"embree-default": "black", "embree-robust": "tab:gray"})
 KS = (1, 4, 16, 64, 256)

@@ -6,12 +6,20 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <atomic>
 #include <gmpxx.h>
 #include <limits>
 
 namespace polyhit::triangle::exact_lane {
 
 namespace {
+
+// relaxed: counts, read after the queries that made them
+struct Counters {
+  std::atomic<std::uint64_t> decide{0}, decide_gmp{0}, order{0}, order_gmp{0}, refine_gmp{0};
+};
+Counters counters;
+void count(std::atomic<std::uint64_t>& c) { c.fetch_add(1, std::memory_order_relaxed); }
 
 constexpr float float_inf = std::numeric_limits<float>::infinity();
 constexpr double eps = 0x1p-53;              // half an ulp of 1 in double
@@ -34,34 +42,37 @@ double permanent3(const double (&x)[3], const double (&y)[3], const double (&z)[
          fabs(x[2]) * (fabs(y[0] * z[1]) + fabs(y[1] * z[0]));
 }
 
-// The ray and the triangle relative to the ray's origin: A_i = v_i - o, and from them
+// The ray and the triangle relative to the ray's origin: A_i = v_i - o, the edges
+// e1 = v1 - v0, e2 = v2 - v0, and from them
 //   s[0] = det(A0, A1, d), s[1] = det(A1, A2, d), s[2] = det(A2, A0, d)   (edge signs)
-//   T = det(A0, A1, A2) = N.(v0 - o),  den = s[0] + s[1] + s[2] = N.d
-// with N = (v1 - v0) x (v2 - v0), so t = T / den, u = s[2] / den, v = s[0] / den.
+//   T = det(e1, e2, A0) = N.(v0 - o),  den = det(e1, e2, d) = N.d = s[0] + s[1] + s[2]
+// with N = e1 x e2, so t = T / den, u = s[2] / den, v = s[0] / den. T and den are not
+// taken from the s: in double, their sum would carry the s's cancellation.
 template <class R>
 struct Frame {
-  R a[3][3], d[3], s[3], T, den;
+  R a[3][3], d[3], e1[3], e2[3], s[3], T, den;
   Frame(const Ray& r, const float* v) {
     for (int k = 0; k < 3; ++k) {
       d[k] = R(r.d[k]);
       for (int i = 0; i < 3; ++i) a[i][k] = R(v[3 * i + k]) - R(r.o[k]);
+      e1[k] = R(v[3 + k]) - R(v[k]), e2[k] = R(v[6 + k]) - R(v[k]);
     }
     s[0] = det3(a[0], a[1], d), s[1] = det3(a[1], a[2], d), s[2] = det3(a[2], a[0], d);
-    T = det3(a[0], a[1], a[2]);
-    den = s[0] + s[1] + s[2];
+    T = det3(e1, e2, a[0]);
+    den = det3(e1, e2, d);
   }
 };
 
-// The double frame's error bounds: |s[e] - exact| <= s_err[e], and so on.
+// The double frame's error bounds: |s[e] - exact| <= s_err[e], and so on. Every one is a
+// determinant of rounded differences (or of d, exact), so Shewchuk's bound applies.
 struct Bounds {
   double s_err[3], T_err, den_err;
   explicit Bounds(const Frame<double>& f) {
     s_err[0] = det_bound * permanent3(f.a[0], f.a[1], f.d);
     s_err[1] = det_bound * permanent3(f.a[1], f.a[2], f.d);
     s_err[2] = det_bound * permanent3(f.a[2], f.a[0], f.d);
-    T_err = det_bound * permanent3(f.a[0], f.a[1], f.a[2]);
-    // two more roundings in the sum, each <= eps times a partial sum
-    den_err = s_err[0] + s_err[1] + s_err[2] + 3 * eps * (std::fabs(f.s[0]) + std::fabs(f.s[1]) + std::fabs(f.s[2]));
+    T_err = det_bound * permanent3(f.e1, f.e2, f.a[0]);
+    den_err = det_bound * permanent3(f.e1, f.e2, f.d);
   }
 };
 
@@ -117,6 +128,7 @@ bool round_certified(double x, double err, float& out) {
 }
 
 Decision decide_exactly(const Ray& r, const float* v, bool cull) {
+  count(counters.decide_gmp);
   const Frame<mpq_class> f(r, v);
   const int k = dominant_axis(r);
   const int s0 = perturbed_sign(f, 0, k);
@@ -133,7 +145,37 @@ Decision decide_exactly(const Ray& r, const float* v, bool cull) {
 
 }  // namespace
 
+void depth_terms(const float* v, float* out) {
+  double e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) e1[k] = double(v[3 + k]) - v[k], e2[k] = double(v[6 + k]) - v[k];
+  double n1 = 0, err = 0;  // |N~|_1 and the sum over i of the bounds on |N~_i - N_i|
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double n = e1[j] * e2[k] - e1[k] * e2[j];
+    out[i] = static_cast<float>(n);
+    // the differences, the products and the subtraction: four roundings in double, then
+    // the rounding to float
+    err += 5 * eps * (std::fabs(e1[j] * e2[k]) + std::fabs(e1[k] * e2[j])) + std::fabs(double(out[i]) - n);
+    n1 += std::fabs(double(out[i]));
+  }
+  // rounded up to float (the 2^-20 covers the roundings of these sums and of the casts)
+  out[3] = static_cast<float>((err + 0x1p-22 * n1) * (1 + 0x1p-20));
+  out[4] = static_cast<float>((err + 0x1p-21 * n1) * (1 + 0x1p-20));
+}
+
+Fallbacks fallbacks() {
+  const auto get = [](const std::atomic<std::uint64_t>& c) { return c.load(std::memory_order_relaxed); };
+  return {get(counters.decide), get(counters.decide_gmp), get(counters.order), get(counters.order_gmp),
+          get(counters.refine_gmp)};
+}
+
+void reset_fallbacks() {
+  for (auto* c : {&counters.decide, &counters.decide_gmp, &counters.order, &counters.order_gmp, &counters.refine_gmp})
+    c->store(0, std::memory_order_relaxed);
+}
+
 Decision decide(const Ray& r, const float* v, bool cull) {
+  count(counters.decide);
   const Frame<double> f(r, v);
   const Bounds b(f);
   int pos = 0, neg = 0;
@@ -157,8 +199,20 @@ Decision decide(const Ray& r, const float* v, bool cull) {
 }
 
 int compare_t(const Ray& r, const float* va, const float* vb) {
-  const Frame<mpq_class> a(r, va), b(r, vb);
-  return sign(a.T * b.den - b.T * a.den) * sign(a.den) * sign(b.den);
+  count(counters.order);
+  // T_a den_b - T_b den_a in double, within the sum of its parts' bounds (first order, and
+  // their product terms) and its own three roundings
+  const Frame<double> a(r, va), b(r, vb);
+  const Bounds ea(a), eb(b);
+  const double x = a.T * b.den - b.T * a.den;
+  const double err = ea.T_err * std::fabs(b.den) + std::fabs(a.T) * eb.den_err + ea.T_err * eb.den_err +
+                     eb.T_err * std::fabs(a.den) + std::fabs(b.T) * ea.den_err + eb.T_err * ea.den_err +
+                     3 * eps * (std::fabs(a.T * b.den) + std::fabs(b.T * a.den));
+  const bool signs_known = std::fabs(a.den) > ea.den_err && std::fabs(b.den) > eb.den_err;
+  if (signs_known && std::fabs(x) > err * (1 + 8 * eps)) return sign(x) * sign(a.den) * sign(b.den);
+  count(counters.order_gmp);
+  const Frame<mpq_class> A(r, va), B(r, vb);
+  return sign(A.T * B.den - B.T * A.den) * sign(A.den) * sign(B.den);
 }
 
 void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
@@ -172,6 +226,7 @@ void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
     return round_certified(q, 2 * (num_err + std::fabs(q) * b.den_err) / aden + 2 * eps * std::fabs(q), out);
   };
   if (quotient(f.T, b.T_err, t) & quotient(f.s[2], b.s_err[2], u) & quotient(f.s[0], b.s_err[0], w)) return;
+  count(counters.refine_gmp);
   const Frame<mpq_class> x(r, v);
   t = round_to_float(x.T / x.den), u = round_to_float(x.s[2] / x.den), w = round_to_float(x.s[0] / x.den);
 }

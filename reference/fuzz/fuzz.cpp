@@ -17,6 +17,7 @@
 
 #include "embree/embree_scene.hpp"
 #include "exact/oracle.hpp"
+#include "polyhit/triangle/exact_lane.hpp"
 #include "polyhit/polyhit.hpp"
 #include "io/obj.hpp"
 #include "judging.hpp"
@@ -63,6 +64,9 @@ struct Row {
   double uv_abs_max = 0;
   std::size_t cross_isa_mismatch = 0, model_mismatch = 0, cracks = 0, double_hits = 0;
   std::size_t clear_wrong = 0;  // wrong answers by polyhit, judged by the oracle (counts_as_wrong)
+  // the exact test: its slow levels over the row's query (rays x primitives lane tests)
+  triangle::exact_lane::Fallbacks fallbacks;
+  std::size_t lane_tests = 0;
   bool watertight_claimed = false, uv_reported = false, embree_compared = true, exact = false;
   std::string skipped;
 
@@ -125,6 +129,11 @@ nlohmann::json to_json(const Row& r) {
   const auto ulp = r.ours.ulp_quantiles();
   j["t_ulps"] = {{"median", ulp[0]}, {"p99", ulp[1]}, {"max", ulp[2]}};
   j["uv_ulps_max"] = r.ours.uv_ulps_max;
+  if (r.exact) {
+    const auto& f = r.fallbacks;
+    j["exact_fallbacks"] = {{"lane_tests", r.lane_tests}, {"decide", f.decide},   {"decide_gmp", f.decide_gmp},
+                            {"order", f.order},           {"order_gmp", f.order_gmp}, {"refine_gmp", f.refine_gmp}};
+  }
   j["uv_abs_max"] = r.uv_reported ? nlohmann::json(r.uv_abs_max) : nlohmann::json(nullptr);
   j["cross_isa_mismatch"] = r.cross_isa_mismatch;
   j["model_mismatch"] = r.model_mismatch;
@@ -192,8 +201,15 @@ int run(const Args& a) {
         const std::vector<Truth>& truth = oracle.for_test(t);
         progress.step(wl + ": " + t.name, done);
         const std::string refusal = soup.refusal(t);
+        // the query whose results are judged, with the exact test's slow levels counted
+        const auto query = [&](Results& out, Isa isa) {
+          triangle::exact_lane::reset_fallbacks();
+          run_test(soup, t, rays, out, isa, threads, model);
+          return triangle::exact_lane::fallbacks();
+        };
         Results scalar(n);
-        if (refusal.empty()) run_test(soup, t, rays, scalar, Isa::scalar, threads, model);
+        triangle::exact_lane::Fallbacks scalar_fallbacks;
+        if (refusal.empty()) scalar_fallbacks = query(scalar, Isa::scalar);
         for (Isa isa : isas) {
           Row& r = table[{t.name, isa}];
           r.prims = a.prims, r.test = t.name, r.isa = std::string(to_string(isa)), r.workload = wl;
@@ -205,8 +221,13 @@ int run(const Args& a) {
             continue;
           }
           Results ours(n);
-          if (isa == Isa::scalar) ours = scalar;
-          else run_test(soup, t, rays, ours, isa, threads, model);
+          const auto fallbacks = isa == Isa::scalar ? (ours = scalar, scalar_fallbacks) : query(ours, isa);
+          if (t.exact) {
+            r.fallbacks.decide += fallbacks.decide, r.fallbacks.decide_gmp += fallbacks.decide_gmp;
+            r.fallbacks.order += fallbacks.order, r.fallbacks.order_gmp += fallbacks.order_gmp;
+            r.fallbacks.refine_gmp += fallbacks.refine_gmp;
+            r.lane_tests += n * c.mesh.faces();
+          }
           r.model_mismatch = model_mismatches(soup, t, rays, ours, model, isa, threads);
           std::optional<std::vector<int>> claimed;
           if (t.watertight && c.single_crossing) {

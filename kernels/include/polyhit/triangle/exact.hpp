@@ -31,15 +31,19 @@
 // within (7 + 56u) u P of exact (u = 2^-24), P its permanent (the same sum over absolute
 // values). With M the largest |component| of the three rounded A_i,
 //   s's P <= 2 |d|_1 M^2,   T's P <= 6 M^3,
-// so |s~ - s| <= B = 2^-20 |d|_1 M^2 and |T~ - T| <= 2^-18 M^3, and 2^-140 (|d|_1 + 1)
-// and 2^-140 (M + 1) more cover gradual underflow (at most 9 products, each off by
-// <= 2^-150 absolutely, then scaled by at most |d|_1 or M). den~ = s01~ + s12~ + s20~ adds
-// two roundings: |den~ - den| <= D = 3B + 2^-22 |den~| when the s share a sign. Then
-// t~ = T~ / |den~| (with den's sign) is within 2 (E_T + |t~| D) / |den~| + 2^-23 |t~| of t
-// when 2D < |den~|; doubling the slack on that covers the roundings of the comparisons
-// t~ +- err against tnear, tfar and other hits. The bound holds without overflow, which
-// M <= 2^40 and B <= 2^100 ensure (every product stays below 2^121); a lane outside them,
-// or within its bound of a decision, is decided by exact_lane.
+// so |s~ - s| <= B = 2^-20 |d|_1 M^2, and 2^-140 (|d|_1 + 1) more covers gradual
+// underflow (at most 9 products, each off by <= 2^-150 absolutely, then scaled by at most
+// |d|_1). The depth uses the stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and
+// T~ = N~.A0~ are off by
+//   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
+//   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
+// plus 2^-140 each for underflow. Then t~ = T~ / |den~| (with den's sign) is within
+// 2 (T_err + |t~| den_err) / |den~| + 2^-23 |t~| of t when 2 den_err < |den~|; a 2.02
+// and doubling the last term cover the roundings of the bound and of the comparisons
+// t~ +- err against tnear, tfar and other hits. The edge bound holds without overflow,
+// which M <= 2^40 and B <= 2^100 ensure (every product stays below 2^121); an infinite
+// or NaN term fails a comparison. A lane outside them, or within its bound of a
+// decision, is decided by exact_lane.
 //
 // Candidates carry t~ and its bound (in Candidate::U); the drivers order two hits whose
 // bounds overlap exactly (exact_lane::compare_t) and refine the winner's t, u, v once per
@@ -55,8 +59,9 @@
 namespace polyhit::triangle {
 
 struct Exact {
-  // Stored per triangle: the three vertices, as given.
-  enum Field { v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z, field_count };
+  // Stored per triangle: the three vertices as given (the hooks below read them), the
+  // rounded normal and its error terms (exact_lane::depth_terms).
+  enum Field { v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z, nx, ny, nz, den_err, t_err, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
@@ -65,8 +70,9 @@ struct Exact {
   using ScalarRay = exact_lane::Ray;
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
-    const float values[field_count] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
-    for (int i = 0; i < field_count; ++i) out[i] = values[i];
+    const float values[9] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
+    for (int i = 0; i < 9; ++i) out[i] = values[i];
+    exact_lane::depth_terms(values, out + nx);
     return 0;
   }
 
@@ -76,12 +82,15 @@ struct Exact {
     simd::RayLanes<Arch> ray;
     F s_scale;  // 2^-20 |d|_1: B = s_scale M^2 + s_floor
     F s_floor;  // 2^-140 (|d|_1 + 1)
+    F d_max;    // |d|_inf
   };
   template <class Arch>
   static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) {
     using F = typename simd::lanes<Arch>::F;
     const F l1 = simd::abs(ray.d[0]) + simd::abs(ray.d[1]) + simd::abs(ray.d[2]);
-    return {ray, l1 * F(0x1p-20f), (l1 + F(1.f)) * F(0x1p-140f)};
+    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    const F d_max = max(simd::abs(ray.d[0]), max(simd::abs(ray.d[1]), simd::abs(ray.d[2])));
+    return {ray, l1 * F(0x1p-20f), (l1 + F(1.f)) * F(0x1p-140f), d_max};
   }
 
   template <bool Cull, class Arch, class Fetch>
@@ -120,15 +129,16 @@ struct Exact {
 
     if (simd::any(accept)) {
       // depth: t~ = T~ / den~ and its bound (see above)
-      const F T = cross_dot(a[0], a[1], a[2]);
-      const F den = s01 + s12 + s20;
+      const F n[3] = {prim(nx), prim(ny), prim(nz)};
+      const F T = n[0] * a[0][0] + n[1] * a[0][1] + n[2] * a[0][2];
+      const F den = n[0] * r.d[0] + n[1] * r.d[1] + n[2] * r.d[2];
       const F aden = simd::abs(den);
-      const F t_bound = m2 * m * F(0x1p-18f) + (m + F(1.f)) * F(0x1p-140f);
-      const F den_bound = bound * F(3.f) + aden * F(0x1p-22f);
+      const F T_bound = m * prim(t_err) + F(0x1p-140f);
+      const F den_bound = rd.d_max * prim(den_err) + F(0x1p-140f);
       const F inv = F(1.f) / aden;
       const F t = simd::xorsign(T, den) * inv;
       const F at = simd::abs(t);
-      const F err = (t_bound + at * den_bound) * inv * F(2.02f) + at * F(0x1p-21f);
+      const F err = (T_bound + at * den_bound) * inv * F(2.02f) + at * F(0x1p-21f);
       const M sure = den_bound * F(2.f) < aden;
       const M inside = (t - err >= r.tnear) & (t + err <= r.tfar);
       const M outside = (t + err < r.tnear) | (t - err > r.tfar);
@@ -153,15 +163,15 @@ struct Exact {
     bool lane[W], out[W];
     simd::store_mask_lanes<Arch>(lane, which);
     simd::store_mask_lanes<Arch>(out, accept);
-    simd::LaneArray<Arch> ray[8], v[field_count];
+    simd::LaneArray<Arch> ray[8], v[9];
     for (int k = 0; k < 3; ++k) ray[k] = simd::LaneArray<Arch>(r.o[k]), ray[3 + k] = simd::LaneArray<Arch>(r.d[k]);
     ray[6] = simd::LaneArray<Arch>(r.tnear), ray[7] = simd::LaneArray<Arch>(r.tfar);
-    for (int f = 0; f < field_count; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
+    for (int f = 0; f < 9; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
     simd::LaneArray<Arch> t(hit.t), err(hit.U);
     for (std::size_t j = 0; j < W; ++j) {
       if (!lane[j]) continue;
-      float tri[field_count];
-      for (int f = 0; f < field_count; ++f) tri[f] = v[f][j];
+      float tri[9];
+      for (int f = 0; f < 9; ++f) tri[f] = v[f][j];
       const exact_lane::Decision d = exact_lane::decide(lane_ray<Arch>(ray, j), tri, Cull);
       out[j] = d.hit, t[j] = d.t, err[j] = d.t_err;
     }

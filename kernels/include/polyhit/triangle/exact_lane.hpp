@@ -6,6 +6,8 @@
 // The definition these functions decide, and its tie rule, are in triangle/exact.hpp.
 #pragma once
 
+#include <cstdint>
+
 namespace polyhit::triangle::exact_lane {
 
 // One ray, as floats taken exactly (tnear and tfar already clamped to finite values).
@@ -19,6 +21,12 @@ struct Decision {
   float t, t_err;
 };
 
+// What the float filter's depth test stores per triangle v[0..8]: out[0..2] = N~, the
+// normal (v1 - v0) x (v2 - v0) rounded to float; out[3] = G and out[4] = H, with
+//   G >= sum_i |N~_i - N_i| + 2^-22 |N~|_1,   H >= sum_i |N~_i - N_i| + 2^-21 |N~|_1.
+// (Infinite where N overflows float, which sends every lane to decide.)
+void depth_terms(const float* v, float* out);
+
 // The triangle v[0..8] = (v0, v1, v2): does the ray hit it (front faces only with cull)?
 Decision decide(const Ray& ray, const float* v, bool cull);
 
@@ -29,5 +37,15 @@ int compare_t(const Ray& ray, const float* va, const float* vb);
 // ties to even), which is stronger than the faithful rounding the test promises and keeps
 // float order consistent with exact order: t_a < t_b exactly gives float t_a <= t_b.
 void refine(const Ray& ray, const float* v, float& t, float& u, float& w);
+
+// How often each slow level ran, over every thread since the last reset_fallbacks():
+// lanes the float filter left undecided (decide), and of those the ones GMP decided;
+// hit pairs the filter's bounds could not order (order), and of those the ones GMP
+// ordered; final hits whose double refinement was not certain (refine_gmp).
+struct Fallbacks {
+  std::uint64_t decide = 0, decide_gmp = 0, order = 0, order_gmp = 0, refine_gmp = 0;
+};
+Fallbacks fallbacks();
+void reset_fallbacks();
 
 }  // namespace polyhit::triangle::exact_lane

@@ -12,6 +12,9 @@
 //   embree_requery/<mode>/spot/<workload>/<coherence>: every hit by re-querying Embree's closest hit
 //   inside/<model>/spot and cgal/side_of_triangle_mesh/spot: point-in-mesh on 10^6 points
 //     in spot's box (points_per_s; CGAL's case also counts polyhit's disagreements with it)
+//   roofline/pipes/avx512/<op>: independent chains of one 16-lane op (zmm_ops_per_s), and
+//   roofline/plain_mt/avx512/<workload>/<coherence>/K:<k>: a plain FMA Moller-Trumbore
+//     packet loop on the tri/ scenes and rays (bench/roofline.cpp; AVX-512 CPUs only)
 // Counters: rays_per_s, tests_per_s (ray x primitive pairs), hit_rate, bytes_per_prim.
 #include <benchmark/benchmark.h>
 
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "embree/embree_scene.hpp"
+#include "roofline.hpp"
 #include "exact/side_of_mesh.hpp"
 #include "polyhit/polyhit.hpp"
 #include "workloads.hpp"
@@ -445,6 +449,46 @@ void register_all() {
     }
 }
 
+// The hardware's pace (roofline.hpp), on CPUs with AVX-512: the FP pipes, and the plain
+// FMA Moller-Trumbore loop on the tri/ family's scenes and rays.
+void register_roofline() {
+  if (!is_supported(Isa::avx512)) return;
+  for (const roofline::Pipe p : roofline::all_pipes)
+    benchmark::RegisterBenchmark(("roofline/pipes/avx512/" + std::string(roofline::to_string(p))).c_str(),
+                                 [=](benchmark::State& s) {
+                                   std::uint64_t ops = 0;
+                                   float sum = 0;
+                                   for (auto _ : s) {
+                                     const roofline::PipeRun r = roofline::pipe_ops(p, 1u << 14);
+                                     ops += r.ops, sum += r.checksum;
+                                   }
+                                   benchmark::DoNotOptimize(sum);
+                                   s.counters["zmm_ops_per_s"] = benchmark::Counter(double(ops), benchmark::Counter::kIsRate);
+                                 });
+  for (int k : {1, 16, 256})
+    for (Workload w : {Workload::hit_heavy, Workload::miss_heavy})
+      for (Coherence c : coherences) {
+        const std::string name = "roofline/plain_mt/avx512/" + std::string(to_string(w)) + "/" + to_string(c) + "/K:" +
+                                 std::to_string(k);
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+          const Data& d = data(false, k, w, c);
+          std::vector<std::array<Vec3, 3>> tris;
+          for (std::size_t f = 0; f < d.mesh.faces(); ++f) {
+            const auto v = d.mesh.face(f);
+            tris.push_back({v[0], v[1], v[2]});
+          }
+          const roofline::PlainTriangles plain(tris);
+          Hits h;
+          for (auto _ : s) {
+            roofline::plain_mt(plain, d.rays->view(), h.t.data(), h.prim.data());
+            benchmark::DoNotOptimize(h.t.data());
+            benchmark::ClobberMemory();
+          }
+          counters(s, d.mesh.faces(), h.hit_rate(), 36.0);
+        });
+      }
+}
+
 }  // namespace
 }  // namespace polyhit::bench
 
@@ -455,6 +499,7 @@ int main(int argc, char** argv) {
   polyhit::bench::register_leaf_calls();
   polyhit::bench::register_polygon_models();
   polyhit::bench::register_mesh_queries();
+  polyhit::bench::register_roofline();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("polyhit_best_isa", std::string(polyhit::to_string(polyhit::best_isa())));

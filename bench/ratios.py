@@ -3,8 +3,9 @@
 
 Prints, per triangle test, its best (ISA, layout) against Embree's fastest API in
 default mode on the same scene and rays, at K = 1, 16, 256, for hit-heavy and
-miss-heavy rays, and the K at which Embree's BVH overtakes brute force. With
---markdown, prints the tables as Markdown.
+miss-heavy rays, and the K at which Embree's BVH overtakes brute force; and, where
+the run has the roofline/ family, the core's pace per kind of op and each test's share
+of the plain FMA Moller-Trumbore loop. With --markdown, prints the tables as Markdown.
 """
 import json
 import sys
@@ -41,6 +42,49 @@ def parse(name):
     if parts[-1].startswith("threads:"):
         parts = parts[:-1] + [parts[-1]]
     return parts
+
+
+def table(header, lines, markdown):
+    if markdown:
+        print("| " + " | ".join(header) + " |")
+        print("|" + " --- |" * len(header))
+        for c in lines:
+            print("| " + " | ".join(c) + " |")
+    else:
+        print("  ".join(f"{h:>18}" for h in header))
+        for c in lines:
+            print("  ".join(f"{x:>18}" for x in c))
+
+
+def roofline(rows, markdown):
+    """The roofline/ family: pipes, and tests/s against the plain loop (coherent rays)."""
+    pipes = {n.split("/")[3]: b["zmm_ops_per_s"] for n, b in rows.items()
+             if n.startswith("roofline/pipes/") and "zmm_ops_per_s" in b}
+    if not pipes:
+        return
+    print("\n## the core's pace: independent chains of one 16-lane op (G ops/s; cmp_blend counts both)")
+    table(["op", "G ops/s"], [[op, f"{r / 1e9:.2f}"] for op, r in pipes.items()], markdown)
+    cases = [(wl, k) for wl in ("hit-heavy", "miss-heavy") for k in ("16", "256")]
+    plain = {c: rate(rows, f"roofline/plain_mt/avx512/{c[0]}/coherent/K:{c[1]}", "tests_per_s") for c in cases}
+    best = defaultdict(float)
+    for name, b in rows.items():
+        p = parse(name)
+        if p[0] != "tri" or (p[-1].startswith("threads:") and p[-1] != "threads:1"):
+            continue
+        if p[5] == "coherent" and p[6].startswith("K:") and "tests_per_s" in b:
+            key = (p[1], p[4], p[6][2:])
+            best[key] = max(best[key], b["tests_per_s"])
+    print("\n## tests/s against the plain FMA Moller-Trumbore loop (coherent rays; its G tests/s in the header)")
+    header = ["test"] + [f"{wl} K={k} ({plain[(wl, k)] / 1e9:.2f} G)" if plain[(wl, k)] else f"{wl} K={k}"
+                         for wl, k in cases]
+    lines = []
+    for t in sorted({k[0] for k in best}):
+        cells = [t]
+        for wl, k in cases:
+            ours, theirs = best.get((t, wl, k)), plain[(wl, k)]
+            cells.append(f"{ours / 1e9:.2f} G = {ours / theirs:.2f}x" if ours and theirs else "-")
+        lines.append(cells)
+    table(header, lines, markdown)
 
 
 def main():
@@ -86,15 +130,7 @@ def main():
                     cells.append(f"{ours / theirs:.2f}x" if theirs else "-")
             lines.append(cells)
         print(f"\n## {coh} rays")
-        if markdown:
-            print("| " + " | ".join(header) + " |")
-            print("|" + " --- |" * len(header))
-            for c in lines:
-                print("| " + " | ".join(c) + " |")
-        else:
-            print("  ".join(f"{h:>18}" for h in header))
-            for c in lines:
-                print("  ".join(f"{x:>18}" for x in c))
+        table(header, lines, markdown)
     # crossover: the smallest K where Embree's fastest API beats every polyhit test
     print("\n## where Embree's BVH overtakes brute force (coherent rays)")
     for wl in ("hit-heavy", "miss-heavy"):
@@ -106,6 +142,7 @@ def main():
                 cross = k
                 break
         print(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
+    roofline(rows, markdown)
 
 
 if __name__ == "__main__":

@@ -35,9 +35,9 @@ for prims in triangles polygons; do
   done
 done
 
-stage "3/5 bench: headline cases (every triangle test and ISA, packets, coherent, K = 1..256; octagons; Embree)"
+stage "3/5 bench: headline cases (every triangle test and ISA, packets, coherent, K = 1..256; octagons; Embree; the roofline loops)"
 $BIN/polyhit-bench --benchmark_min_time=0.05 --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
-  --benchmark_filter='^((tri|occ)/[a-z_]+/[a-z0-9_]+/packets/(hit|miss)-heavy/coherent/K:[0-9]+(/threads:1)?|(embree|embree_occ)/[0-9M]+/(default|robust)/(hit|miss)-heavy/coherent/K:[0-9]+|poly/[a-z_]+/[a-z0-9_]+/(hit|miss)-heavy/n:8|embree_poly/[0-9M]+/(default|robust)/(hit|miss)-heavy/n:8)$' \
+  --benchmark_filter='^(roofline/pipes/avx512/[a-z_]+|roofline/plain_mt/avx512/(hit|miss)-heavy/coherent/K:[0-9]+|(tri|occ)/[a-z_]+/[a-z0-9_]+/packets/(hit|miss)-heavy/coherent/K:[0-9]+(/threads:1)?|(embree|embree_occ)/[0-9M]+/(default|robust)/(hit|miss)-heavy/coherent/K:[0-9]+|poly/[a-z_]+/[a-z0-9_]+/(hit|miss)-heavy/n:8|embree_poly/[0-9M]+/(default|robust)/(hit|miss)-heavy/n:8)$' \
   --benchmark_out=report.tmp/data/bench.json --benchmark_out_format=json > report.tmp/data/bench.txt 2>&1
 
 stage "3b/5 bench: scene models on spot and K = 1..10^6 (hit-heavy incoherent), Embree's triangles beside them"

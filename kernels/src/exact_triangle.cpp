@@ -21,7 +21,6 @@ struct Counters {
 Counters counters;
 void count(std::atomic<std::uint64_t>& c) { c.fetch_add(1, std::memory_order_relaxed); }
 
-constexpr float float_inf = std::numeric_limits<float>::infinity();
 constexpr double eps = 0x1p-53;              // half an ulp of 1 in double
 constexpr double det_bound = (7 + 56 * eps) * eps;  // Shewchuk (1997), orient3d's first bound
 
@@ -99,6 +98,14 @@ int dominant_axis(const Ray& r) {
   return k;
 }
 
+// The float next to a finite f, up or down (std::nextafter without the library call: this
+// runs once per ray).
+float next_float(float f, bool up) {
+  if (f == 0) return up ? 0x1p-149f : -0x1p-149f;
+  const std::uint32_t b = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>((f > 0) == up ? b + 1 : b - 1);  // the magnitude grows or shrinks
+}
+
 // x rounded to the nearest float, ties to even. mpq_get_d truncates to a double, and its
 // rounding to float is one of the two floats around x; the nearest of it and its
 // neighbours, compared exactly, is the correct rounding.
@@ -106,7 +113,7 @@ float round_to_float(const mpq_class& x) {
   const float f = static_cast<float>(x.get_d());
   float best = f;
   mpq_class best_gap = abs(x - mpq_class(f));
-  for (const float g : {std::nextafter(f, -float_inf), std::nextafter(f, float_inf)}) {
+  for (const float g : {next_float(f, false), next_float(f, true)}) {
     if (std::isinf(g)) continue;
     const mpq_class gap = abs(x - mpq_class(g));
     const int c = cmp(gap, best_gap);
@@ -121,8 +128,9 @@ float round_to_float(const mpq_class& x) {
 bool round_certified(double x, double err, float& out) {
   const float f = static_cast<float>(x);
   if (std::isinf(f)) return false;
-  const double below = (double(f) + double(std::nextafter(f, -float_inf))) / 2;
-  const double above = (double(f) + double(std::nextafter(f, float_inf))) / 2;
+  // (next to +-max_float is +-inf: that midpoint is past any finite x, as wanted)
+  const double below = (double(f) + double(next_float(f, false))) / 2;
+  const double above = (double(f) + double(next_float(f, true))) / 2;
   out = f;
   return x - err > below && x + err < above;
 }

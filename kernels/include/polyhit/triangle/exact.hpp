@@ -29,11 +29,11 @@
 // Floating-Point Arithmetic and Fast Robust Geometric Predicates", section 4.3: a 3x3
 // determinant whose rows are rounded differences of floats, expanded by minors, is
 // within (7 + 56u) u P of exact (u = 2^-24), P its permanent (the same sum over absolute
-// values). With M the largest |component| of the three rounded A_i,
-//   s's P <= 2 |d|_1 M^2,   T's P <= 6 M^3,
-// so |s~ - s| <= B = 2^-20 |d|_1 M^2, and 2^-140 (|d|_1 + 1) more covers gradual
-// underflow (at most 9 products, each off by <= 2^-150 absolutely, then scaled by at most
-// |d|_1). The depth uses the stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and
+// values). With M at least the largest |component| of the three rounded A_i (first
+// |o|_inf + max |v|, one add; the largest itself only where that leaves a lane undecided),
+// s's permanent is at most 2 |d|_1 M^2, so |s~ - s| <= B = 2^-20 |d|_1 M^2, and
+// 2^-140 (|d|_1 + 1) more covers gradual underflow (at most 9 products, each off by
+// <= 2^-150 absolutely, then scaled by at most |d|_1). The depth uses the stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and
 // T~ = N~.A0~ are off by
 //   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
 //   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
@@ -51,6 +51,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
@@ -61,7 +62,7 @@ namespace polyhit::triangle {
 struct Exact {
   // Stored per triangle: the three vertices as given (the hooks below read them), the
   // rounded normal and its error terms (exact_lane::depth_terms).
-  enum Field { v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z, nx, ny, nz, den_err, t_err, field_count };
+  enum Field { v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z, nx, ny, nz, den_err, t_err, radius, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
@@ -73,6 +74,8 @@ struct Exact {
     const float values[9] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
     for (int i = 0; i < 9; ++i) out[i] = values[i];
     exact_lane::depth_terms(values, out + nx);
+    out[radius] = 0.f;
+    for (int i = 0; i < 9; ++i) out[radius] = std::fmax(out[radius], std::fabs(values[i]));
     return 0;
   }
 
@@ -83,6 +86,7 @@ struct Exact {
     F s_scale;  // 2^-20 |d|_1: B = s_scale M^2 + s_floor
     F s_floor;  // 2^-140 (|d|_1 + 1)
     F d_max;    // |d|_inf
+    F o_max;    // |o|_inf
   };
   template <class Arch>
   static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) {
@@ -90,7 +94,8 @@ struct Exact {
     const F l1 = simd::abs(ray.d[0]) + simd::abs(ray.d[1]) + simd::abs(ray.d[2]);
     const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
     const F d_max = max(simd::abs(ray.d[0]), max(simd::abs(ray.d[1]), simd::abs(ray.d[2])));
-    return {ray, l1 * F(0x1p-20f), (l1 + F(1.f)) * F(0x1p-140f), d_max};
+    const F o_max = max(simd::abs(ray.o[0]), max(simd::abs(ray.o[1]), simd::abs(ray.o[2])));
+    return {ray, l1 * F(0x1p-20f), (l1 + F(1.f)) * F(0x1p-140f), d_max, o_max};
   }
 
   template <bool Cull, class Arch, class Fetch>
@@ -102,29 +107,41 @@ struct Exact {
     const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
     hit.t = F(simd::inf), hit.U = F(0.f);
 
-    // the vertices relative to the origin, and the largest magnitude among them
+    // the vertices relative to the origin
     F a[3][3];
-    F m(0.f);
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) a[i][k] = prim(v0x + 3 * i + k) - r.o[k], m = max(m, simd::abs(a[i][k]));
+      for (int k = 0; k < 3; ++k) a[i][k] = prim(v0x + 3 * i + k) - r.o[k];
 
     // the edge signs s01, s12, s20 as d . (A_i x A_j)
     const auto cross_dot = [](const F (&x)[3], const F (&y)[3], const F (&z)[3]) {
       return z[0] * (x[1] * y[2] - x[2] * y[1]) + z[1] * (x[2] * y[0] - x[0] * y[2]) + z[2] * (x[0] * y[1] - x[1] * y[0]);
     };
     const F s01 = cross_dot(a[0], a[1], r.d), s12 = cross_dot(a[1], a[2], r.d), s20 = cross_dot(a[2], a[0], r.d);
-    const F m2 = m * m;
-    const F bound = m2 * rd.s_scale + rd.s_floor;
-    const M in_range = (m <= F(0x1p40f)) & (bound <= F(0x1p100f));  // false for inf
-    const F nbound = simd::negate(bound);
-    const M pos = (s01 > bound) & (s12 > bound) & (s20 > bound);
-    const M neg = (s01 < nbound) & (s12 < nbound) & (s20 < nbound);
-    const M some_pos = (s01 > bound) | (s12 > bound) | (s20 > bound);
-    const M some_neg = (s01 < nbound) | (s12 < nbound) | (s20 < nbound);
-    // a front face has d.N < 0, so all three negative; a certain positive sign rules it out
-    const M edges_hit = in_range & (Cull ? neg : (pos | neg));
-    const M edges_miss = in_range & (Cull ? some_pos : (some_pos & some_neg));
-    M unsure = valid & !edges_hit & !edges_miss;
+
+    // M, first as |o|_inf + max |v| (one add; rounding is monotone, so every |A~| is at
+    // most that), and only where that leaves a lane undecided, as the largest |A~|
+    F m = rd.o_max + prim(radius);
+    M edges_hit, edges_miss, unsure;
+    const auto classify = [&] {
+      const F bound = m * m * rd.s_scale + rd.s_floor;
+      const M in_range = (m <= F(0x1p40f)) & (bound <= F(0x1p100f));  // false for inf
+      const F nbound = simd::negate(bound);
+      const M pos = (s01 > bound) & (s12 > bound) & (s20 > bound);
+      const M neg = (s01 < nbound) & (s12 < nbound) & (s20 < nbound);
+      const M some_pos = (s01 > bound) | (s12 > bound) | (s20 > bound);
+      const M some_neg = (s01 < nbound) | (s12 < nbound) | (s20 < nbound);
+      // a front face has d.N < 0, so all three negative; a certain positive sign rules it out
+      edges_hit = in_range & (Cull ? neg : (pos | neg));
+      edges_miss = in_range & (Cull ? some_pos : (some_pos & some_neg));
+      unsure = valid & !edges_hit & !edges_miss;
+    };
+    classify();
+    if (simd::any(unsure)) {
+      m = F(0.f);
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) m = max(m, simd::abs(a[i][k]));
+      classify();
+    }
     M accept = valid & edges_hit;
 
     if (simd::any(accept)) {

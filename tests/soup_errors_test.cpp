@@ -41,6 +41,26 @@ TEST(SoupErrors, MoreThan2To32RaysInOneCallAreRefused) {
   EXPECT_THROW(occluded(soup, rays, std::span<std::uint8_t>(&o, n)), Error);
 }
 
+TEST(SoupErrors, ViewsFromSpansRefuseArraysOfDifferentSizes) {
+  std::vector<float> a(8), b(8), short_one(7);
+  const RayView r = ray_view(a, a, a, b, b, b, a, b);
+  EXPECT_EQ(r.count, 8u);
+  EXPECT_EQ(r.dir_x, b.data());
+  try {
+    (void)ray_view(a, a, a, b, b, b, short_one, b);
+    FAIL() << "a short tnear was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("tnear has 7 elements, org_x 8"), std::string::npos) << e.what();
+  }
+  std::vector<std::uint32_t> prim(8), short_prim(3);
+  const HitView h = hit_view(a, a, b, prim);
+  EXPECT_EQ(h.count, 8u);
+  EXPECT_EQ(h.fan, nullptr);
+  EXPECT_THROW((void)hit_view(a, a, b, short_prim), Error);
+  EXPECT_THROW((void)hit_view(a, a, short_one, prim), Error);
+  EXPECT_THROW((void)hit_view(a, a, b, prim, short_prim), Error);
+}
+
 TEST(SoupErrors, TriangleIndexCountMustBeAMultipleOfThree) {
   const std::vector<std::uint32_t> idx = {0, 1, 2, 3};
   EXPECT_EQ(error_of([&] { TriangleSoup(square, idx); }), "index count 4 is not a multiple of 3");

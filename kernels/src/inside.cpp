@@ -9,6 +9,7 @@
 
 #include "closed_mesh.hpp"
 #include "exact_side.hpp"
+#include "soup_access.hpp"
 #include "submit.hpp"
 #include "winding_grid.hpp"
 
@@ -118,7 +119,7 @@ class RowSink final : public detail::HitSink {
 
 template <class Mesh, class Test>
 std::unique_ptr<detail::WindingGrid> build_grid(const Mesh& mesh, const Options<Test>& o) {
-  auto grid = std::make_unique<detail::WindingGrid>(mesh.soup.cache().bounds,
+  auto grid = std::make_unique<detail::WindingGrid>(detail::cache_of(mesh.soup).bounds,
                                                     [&](std::size_t p) { return mesh.loop(p); });
   if (grid->empty()) return grid;
   const int nx = grid->size(0), ny = grid->size(1), nz = grid->size(2);
@@ -172,7 +173,7 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   if (!Mesh::consistent(options.test))
     throw Error(std::string("point-in-mesh needs a test whose tie rule is consistent between neighbours (") +
                 Mesh::consistent_names + "), not '" + std::string(to_string(options.test)) + "'");
-  detail::SoupCache& cache = mesh.soup.cache();
+  detail::SoupCache& cache = detail::cache_of(mesh.soup);
   std::call_once(cache.closed_once, [&] {
     detail::UnmatchedEdge e = mesh.check();
     cache.open_edge = std::move(e.message), cache.open_item = e.item;

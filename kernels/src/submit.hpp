@@ -12,6 +12,7 @@
 #include "polyhit/polygon_soup.hpp"
 #include "polyhit/triangle_soup.hpp"
 #include "scene_blocks.hpp"
+#include "soup_access.hpp"
 
 namespace polyhit::detail {
 
@@ -38,14 +39,14 @@ inline Isa kernel_isa(Isa requested) {
 // The blocks of a model: Morton runs for Model::blocks, SAH leaves for Model::embree.
 template <class Soup, class Test>
 const SceneModels::Spatial& spatial_model(const Soup& soup, Test test, Model model) {
-  SoupCache& cache = soup.cache();
+  SoupCache& cache = cache_of(soup);
   const auto grouping = model == Model::embree ? Grouping::sah : Grouping::morton;
-  return cache.models.spatial_of(grouping, static_cast<int>(test), soup.prepared(test), cache.bounds);
+  return cache.models.spatial_of(grouping, static_cast<int>(test), prepared(soup, test), cache.bounds);
 }
 
 template <class Soup, class Test>
 const EmbreeBvh& bvh_model(const Soup& soup, Test test) {
-  return soup.cache().models.bvh_of(static_cast<int>(test), spatial_model(soup, test, Model::embree));
+  return cache_of(soup).models.bvh_of(static_cast<int>(test), spatial_model(soup, test, Model::embree));
 }
 
 template <class Soup, class Test>
@@ -72,7 +73,7 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
             const Options<Test>& options, Leaf leaf = {}, HitSink* sink = nullptr) {
   check_rays(rays);
   const Isa isa = kernel_isa(options.isa);
-  const Prepared& prepared = soup.prepared(options.test);  // may throw (non-convex)
+  const Prepared& prepared = detail::prepared(soup, options.test);  // may throw (non-convex)
   // a range in primitive lanes uses the index-ordered blocks, which the tests that group
   // primitives by key do not have: those run a range in ray packets
   const int lanes = lane_count(isa == Isa::best ? best_isa() : isa);

@@ -15,6 +15,7 @@ namespace polyhit {
 namespace detail {
 struct Prepared;
 struct SoupCache;
+struct SoupAccess;  // the library's own way in (kernels/src/soup_access.hpp)
 }  // namespace detail
 
 // Default planarity tolerance: a vertex may lie at most this fraction of the polygon's
@@ -65,10 +66,10 @@ class PolygonSoup {
   bool is_convex(std::size_t f) const { return planes_[f].convex; }
 
   void prepare(PolygonTest test) const;
-  const detail::Prepared& prepared(PolygonTest test) const;  // internal
-  detail::SoupCache& cache() const { return *cache_; }    // internal
 
  private:
+  friend struct detail::SoupAccess;
+  const detail::Prepared& prepared(PolygonTest test) const;
   struct Plane {
     Vec3 normal;
     Vec3 centre;

@@ -16,6 +16,7 @@ namespace polyhit {
 namespace detail {
 struct Prepared;
 struct SoupCache;
+struct SoupAccess;  // the library's own way in (kernels/src/soup_access.hpp)
 }  // namespace detail
 
 // Triangle i is (positions[indices[3i]], positions[indices[3i+1]], positions[indices[3i+2]]).
@@ -51,10 +52,10 @@ class TriangleSoup {
   // Precompute `test`'s data now rather than on the first query.
   void prepare(TriangleTest test) const;
 
-  const detail::Prepared& prepared(TriangleTest test) const;  // internal
-  detail::SoupCache& cache() const { return *cache_; }    // internal
 
  private:
+  friend struct detail::SoupAccess;
+  const detail::Prepared& prepared(TriangleTest test) const;
   void finish();  // the corners' bounds, for the scene models
 
   std::vector<std::array<Vec3, 3>> corners_;

@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -72,5 +74,35 @@ class Error : public std::runtime_error {
  private:
   Item item_;
 };
+
+// Views over spans, with the sizes checked: every span must hold as many elements as
+// the first, or Error names the one that does not (a short array would otherwise be
+// read or written past its end). An empty fan span leaves HitView::fan null.
+inline RayView ray_view(std::span<const float> org_x, std::span<const float> org_y, std::span<const float> org_z,
+                        std::span<const float> dir_x, std::span<const float> dir_y, std::span<const float> dir_z,
+                        std::span<const float> tnear, std::span<const float> tfar) {
+  const std::size_t n = org_x.size();
+  const char* names[] = {"org_y", "org_z", "dir_x", "dir_y", "dir_z", "tnear", "tfar"};
+  std::size_t k = 0;
+  for (const std::size_t size : {org_y.size(), org_z.size(), dir_x.size(), dir_y.size(), dir_z.size(), tnear.size(), tfar.size()}) {
+    if (size != n)
+      throw Error(std::string("ray_view: ") + names[k] + " has " + std::to_string(size) + " elements, org_x " +
+                  std::to_string(n));
+    ++k;
+  }
+  return {org_x.data(), org_y.data(), org_z.data(), dir_x.data(), dir_y.data(), dir_z.data(), tnear.data(), tfar.data(), n};
+}
+
+inline HitView hit_view(std::span<float> t, std::span<float> u, std::span<float> v, std::span<std::uint32_t> prim,
+                        std::span<std::uint32_t> fan = {}) {
+  const std::size_t n = t.size();
+  const auto check = [n](const char* name, std::size_t size) {
+    if (size != n)
+      throw Error(std::string("hit_view: ") + name + " has " + std::to_string(size) + " elements, t " + std::to_string(n));
+  };
+  check("u", u.size()), check("v", v.size()), check("prim", prim.size());
+  if (!fan.empty()) check("fan", fan.size());
+  return {t.data(), u.data(), v.data(), prim.data(), fan.empty() ? nullptr : fan.data(), n};
+}
 
 }  // namespace polyhit

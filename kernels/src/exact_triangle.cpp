@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <atomic>
 #include <gmpxx.h>
 #include <limits>
@@ -47,20 +48,43 @@ double permanent3(const double (&x)[3], const double (&y)[3], const double (&z)[
 //   T = det(e1, e2, A0) = N.(v0 - o),  den = det(e1, e2, d) = N.d = s[0] + s[1] + s[2]
 // with N = e1 x e2, so t = T / den, u = s[2] / den, v = s[0] / den. T and den are not
 // taken from the s: in double, their sum would carry the s's cancellation.
+// The exact frame is in integers: every input times 2^shift, one shift that makes them
+// all integers (the smallest exponent of their last bits), so GMP works on a few limbs and
+// never reduces fractions. Every quantity is then scaled by 2^(3 shift), which cancels in
+// t, u, v and leaves every sign alone.
+struct Fixed {
+  int shift;
+  Fixed(const Ray& r, const float* v, int n) : shift(0) {
+    int low = 1 << 30;
+    const auto see = [&](float x) {
+      int e;
+      if (x != 0) std::frexp(x, &e), low = std::min(low, e - 24);  // x = m 2^(e-24), m an integer
+    };
+    for (int k = 0; k < 3; ++k) see(r.o[k]), see(r.d[k]);
+    for (int i = 0; i < n; ++i) see(v[i]);
+    shift = low == (1 << 30) ? 0 : -low;
+  }
+  // exact: |x| 2^shift < 2^128 2^150 fits a double, and is an integer
+  mpz_class operator()(float x) const { return mpz_class(std::ldexp(double(x), shift)); }
+};
+
 template <class R>
 struct Frame {
   R a[3][3], d[3], e1[3], e2[3], s[3], T, den;
-  Frame(const Ray& r, const float* v) {
+  template <class Convert>
+  Frame(const Ray& r, const float* v, Convert&& to) {
     for (int k = 0; k < 3; ++k) {
-      d[k] = R(r.d[k]);
-      for (int i = 0; i < 3; ++i) a[i][k] = R(v[3 * i + k]) - R(r.o[k]);
-      e1[k] = R(v[3 + k]) - R(v[k]), e2[k] = R(v[6 + k]) - R(v[k]);
+      d[k] = to(r.d[k]);
+      for (int i = 0; i < 3; ++i) a[i][k] = to(v[3 * i + k]) - to(r.o[k]);
+      e1[k] = to(v[3 + k]) - to(v[k]), e2[k] = to(v[6 + k]) - to(v[k]);
     }
     s[0] = det3(a[0], a[1], d), s[1] = det3(a[1], a[2], d), s[2] = det3(a[2], a[0], d);
     T = det3(e1, e2, a[0]);
     den = det3(e1, e2, d);
   }
 };
+
+const auto to_double = [](float x) { return double(x); };
 
 // The double frame's error bounds: |s[e] - exact| <= s_err[e], and so on. Every one is a
 // determinant of rounded differences (or of d, exact), so Shewchuk's bound applies.
@@ -79,13 +103,13 @@ struct Bounds {
 // o + eps1 w1 + eps2 w2 (0 < eps2 << eps1 -> 0), w1 and w2 the unit vectors of axes k+1 and
 // k+2 (mod 3), k the first axis of largest |d_k|. With e = b - a that sign is the first
 // nonzero of  det(a - o, b - o, d),  -(e x d)[k+1],  -(e x d)[k+2].
-int perturbed_sign(const Frame<mpq_class>& f, int edge, int k) {
+int perturbed_sign(const Frame<mpz_class>& f, int edge, int k) {
   if (const int s = sign(f.s[edge])) return s;
   const int i = edge, j = (edge + 1) % 3;
-  mpq_class e[3];
+  mpz_class e[3];
   for (int c = 0; c < 3; ++c) e[c] = f.a[j][c] - f.a[i][c];  // (b - o) - (a - o) = b - a
   for (const int c : {(k + 1) % 3, (k + 2) % 3}) {
-    const mpq_class cross = e[(c + 1) % 3] * f.d[(c + 2) % 3] - e[(c + 2) % 3] * f.d[(c + 1) % 3];
+    const mpz_class cross = e[(c + 1) % 3] * f.d[(c + 2) % 3] - e[(c + 2) % 3] * f.d[(c + 1) % 3];
     if (const int s = sign(cross)) return -s;
   }
   return 0;  // e parallel to d: the plane is parallel to d, which is a miss anyway
@@ -109,7 +133,9 @@ float next_float(float f, bool up) {
 // x rounded to the nearest float, ties to even. mpq_get_d truncates to a double, and its
 // rounding to float is one of the two floats around x; the nearest of it and its
 // neighbours, compared exactly, is the correct rounding.
-float round_to_float(const mpq_class& x) {
+float round_to_float(const mpz_class& num, const mpz_class& den) {
+  mpq_class x(num, den);
+  x.canonicalize();
   const float f = static_cast<float>(x.get_d());
   float best = f;
   mpq_class best_gap = abs(x - mpq_class(f));
@@ -137,7 +163,7 @@ bool round_certified(double x, double err, float& out) {
 
 Decision decide_exactly(const Ray& r, const float* v, bool cull) {
   count(counters.decide_gmp);
-  const Frame<mpq_class> f(r, v);
+  const Frame<mpz_class> f(r, v, Fixed(r, v, 9));
   const int k = dominant_axis(r);
   const int s0 = perturbed_sign(f, 0, k);
   if (s0 == 0 || perturbed_sign(f, 1, k) != s0 || perturbed_sign(f, 2, k) != s0) return {false, 0, 0};
@@ -145,9 +171,12 @@ Decision decide_exactly(const Ray& r, const float* v, bool cull) {
   // three edges cancel in the sum, so den is a sum of three same-sign values)
   if (cull && s0 > 0) return {false, 0, 0};  // d.N > 0: a back face
   // tnear <= T / den <= tfar, with den's sign folded in
-  const mpq_class lo = f.T - mpq_class(r.tnear) * f.den, hi = mpq_class(r.tfar) * f.den - f.T;
+  // with tnear, tfar as integers times 2^-149 (every float is one)
+  const auto scaled = [](float x) { return mpz_class(std::ldexp(double(x), 149)); };
+  const mpz_class T = f.T << 149;
+  const mpz_class lo = T - scaled(r.tnear) * f.den, hi = scaled(r.tfar) * f.den - T;
   if (sign(lo) * s0 < 0 || sign(hi) * s0 < 0) return {false, 0, 0};
-  const float t = round_to_float(f.T / f.den);
+  const float t = round_to_float(f.T, f.den);
   return {true, t, std::fabs(t) * 0x1p-22f + 0x1p-149f};
 }
 
@@ -184,7 +213,7 @@ void reset_fallbacks() {
 
 Decision decide(const Ray& r, const float* v, bool cull) {
   count(counters.decide);
-  const Frame<double> f(r, v);
+  const Frame<double> f(r, v, to_double);
   const Bounds b(f);
   int pos = 0, neg = 0;
   for (int e = 0; e < 3; ++e) pos += f.s[e] > b.s_err[e], neg += f.s[e] < -b.s_err[e];
@@ -210,7 +239,7 @@ int compare_t(const Ray& r, const float* va, const float* vb) {
   count(counters.order);
   // T_a den_b - T_b den_a in double, within the sum of its parts' bounds (first order, and
   // their product terms) and its own three roundings
-  const Frame<double> a(r, va), b(r, vb);
+  const Frame<double> a(r, va, to_double), b(r, vb, to_double);
   const Bounds ea(a), eb(b);
   const double x = a.T * b.den - b.T * a.den;
   const double err = ea.T_err * std::fabs(b.den) + std::fabs(a.T) * eb.den_err + ea.T_err * eb.den_err +
@@ -219,12 +248,12 @@ int compare_t(const Ray& r, const float* va, const float* vb) {
   const bool signs_known = std::fabs(a.den) > ea.den_err && std::fabs(b.den) > eb.den_err;
   if (signs_known && std::fabs(x) > err * (1 + 8 * eps)) return sign(x) * sign(a.den) * sign(b.den);
   count(counters.order_gmp);
-  const Frame<mpq_class> A(r, va), B(r, vb);
+  const Frame<mpz_class> A(r, va, Fixed(r, va, 9)), B(r, vb, Fixed(r, vb, 9));
   return sign(A.T * B.den - B.T * A.den) * sign(A.den) * sign(B.den);
 }
 
 void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
-  const Frame<double> f(r, v);
+  const Frame<double> f(r, v, to_double);
   const Bounds b(f);
   // |num/den - exact| <= (num_err + |q| den_err) / |den| / (1 - den_err/|den|) + eps |q|
   const auto quotient = [&](double num, double num_err, float& out) {
@@ -235,8 +264,8 @@ void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
   };
   if (quotient(f.T, b.T_err, t) & quotient(f.s[2], b.s_err[2], u) & quotient(f.s[0], b.s_err[0], w)) return;
   count(counters.refine_gmp);
-  const Frame<mpq_class> x(r, v);
-  t = round_to_float(x.T / x.den), u = round_to_float(x.s[2] / x.den), w = round_to_float(x.s[0] / x.den);
+  const Frame<mpz_class> x(r, v, Fixed(r, v, 9));
+  t = round_to_float(x.T, x.den), u = round_to_float(x.s[2], x.den), w = round_to_float(x.s[0], x.den);
 }
 
 }  // namespace polyhit::triangle::exact_lane

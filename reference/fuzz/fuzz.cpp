@@ -67,6 +67,7 @@ struct Row {
   // the exact test: its slow levels over the row's query (rays x primitives lane tests)
   triangle::exact_lane::Fallbacks fallbacks;
   std::size_t lane_tests = 0;
+  double query_seconds = 0;  // the judged query's wall time (all threads), for slowdowns between workloads
   bool watertight_claimed = false, uv_reported = false, embree_compared = true, exact = false;
   std::string skipped;
 
@@ -129,6 +130,7 @@ nlohmann::json to_json(const Row& r) {
   const auto ulp = r.ours.ulp_quantiles();
   j["t_ulps"] = {{"median", ulp[0]}, {"p99", ulp[1]}, {"max", ulp[2]}};
   j["uv_ulps_max"] = r.ours.uv_ulps_max;
+  j["query_seconds"] = r.query_seconds;
   if (r.exact) {
     const auto& f = r.fallbacks;
     j["exact_fallbacks"] = {{"lane_tests", r.lane_tests}, {"decide", f.decide},   {"decide_gmp", f.decide_gmp},
@@ -202,14 +204,18 @@ int run(const Args& a) {
         progress.step(wl + ": " + t.name, done);
         const std::string refusal = soup.refusal(t);
         // the query whose results are judged, with the exact test's slow levels counted
+        double seconds = 0;
         const auto query = [&](Results& out, Isa isa) {
           triangle::exact_lane::reset_fallbacks();
+          const auto start = Clock::now();
           run_test(soup, t, rays, out, isa, threads, model);
+          seconds = std::chrono::duration<double>(Clock::now() - start).count();
           return triangle::exact_lane::fallbacks();
         };
         Results scalar(n);
         triangle::exact_lane::Fallbacks scalar_fallbacks;
         if (refusal.empty()) scalar_fallbacks = query(scalar, Isa::scalar);
+        const double scalar_seconds = seconds;
         for (Isa isa : isas) {
           Row& r = table[{t.name, isa}];
           r.prims = a.prims, r.test = t.name, r.isa = std::string(to_string(isa)), r.workload = wl;
@@ -222,6 +228,7 @@ int run(const Args& a) {
           }
           Results ours(n);
           const auto fallbacks = isa == Isa::scalar ? (ours = scalar, scalar_fallbacks) : query(ours, isa);
+          r.query_seconds += isa == Isa::scalar ? scalar_seconds : seconds;
           if (t.exact) {
             r.fallbacks.decide += fallbacks.decide, r.fallbacks.decide_gmp += fallbacks.decide_gmp;
             r.fallbacks.order += fallbacks.order, r.fallbacks.order_gmp += fallbacks.order_gmp;

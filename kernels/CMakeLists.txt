@@ -14,6 +14,7 @@ add_library(polyhit_kernels STATIC
   src/polygon_soup.cpp
   src/prepared.cpp
   src/query.cpp
+  src/ray_structs.cpp
   src/scene_blocks.cpp
   src/tests.cpp
   src/triangle_soup.cpp

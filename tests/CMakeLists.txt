@@ -11,6 +11,8 @@ endfunction()
 polyhit_test(triangle_cases_test)
 polyhit_test(polygon_cases_test)
 polyhit_test(exact_test)
+polyhit_test(ray_structs_test)
+target_link_libraries(ray_structs_test PRIVATE polyhit_scenes)
 # the identity test runs once per ISA, so that ctest spreads it over the cores
 add_executable(isa_identity_test isa_identity_test.cpp)
 target_include_directories(isa_identity_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

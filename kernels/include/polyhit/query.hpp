@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "polyhit/options.hpp"
@@ -59,5 +60,35 @@ void occluded(const TriangleSoup& soup, PrimRange range, const RayView& rays, st
               const TriangleOptions& options = {});
 void occluded(const PolygonSoup& soup, PrimRange range, const RayView& rays, std::span<std::uint8_t> out,
               const PolygonOptions& options = {});
+
+// ---- one ray as a struct (rtcIntersect1's shape), and arrays of them ----
+//
+// The same queries, with the same answers bit for bit: each is the SoA query above on a
+// view of the struct (arrays go through a 256-ray buffer on the stack, so they allocate
+// nothing either). For a ray at a time these cost a call and a dispatch per ray: batch
+// rays into RayViews where you can.
+struct Ray {
+  Vec3 org;
+  Vec3 dir;
+  float tnear = 0.f;
+  float tfar = std::numeric_limits<float>::infinity();
+};
+struct Hit {
+  float t = std::numeric_limits<float>::infinity();
+  float u = 0.f, v = 0.f;
+  std::uint32_t prim = no_hit;
+  std::uint32_t fan = 0;
+  bool hit() const { return prim != no_hit; }
+};
+
+Hit intersect(const TriangleSoup& soup, const Ray& ray, const TriangleOptions& options = {});
+Hit intersect(const PolygonSoup& soup, const Ray& ray, const PolygonOptions& options = {});
+bool occluded(const TriangleSoup& soup, const Ray& ray, const TriangleOptions& options = {});
+bool occluded(const PolygonSoup& soup, const Ray& ray, const PolygonOptions& options = {});
+// hits.size() must equal rays.size() (Error otherwise, before anything is written).
+void intersect(const TriangleSoup& soup, std::span<const Ray> rays, std::span<Hit> hits,
+               const TriangleOptions& options = {});
+void intersect(const PolygonSoup& soup, std::span<const Ray> rays, std::span<Hit> hits,
+               const PolygonOptions& options = {});
 
 }  // namespace polyhit

@@ -138,7 +138,7 @@ polyhit_cli_case(all_hits_quads ARGS --scene ${cli_dir}/quads.obj --rays ${cli_d
 # ray along (1, 0.618, 0.382) then leaves through the outer shell only: 1), and on the
 # inner face z = -1 (flagged; the ray goes in, so it leaves both: 2).
 set(inside_args --scene ${cli_dir}/nested_cubes.obj --points ${cli_dir}/points.csv)
-foreach(test watertight winding)
+foreach(test watertight exact winding)
   foreach(model soup embree)
     polyhit_cli_case(inside_${test}_${model} COMMAND inside ARGS ${inside_args} --test ${test} --model ${model}
                      GOLDEN inside_nested.csv)
@@ -151,8 +151,6 @@ polyhit_cli_case(inside_bad_point COMMAND inside ARGS --scene ${cli_dir}/nested_
                  EXPECT_ERROR "bad_point.csv:3: point 1: a coordinate is not finite")
 polyhit_cli_case(inside_bad_header COMMAND inside ARGS --scene ${cli_dir}/nested_cubes.obj --points ${cli_dir}/rays.csv
                  EXPECT_ERROR "rays.csv:1: the header must be 'x,y,z'")
-polyhit_cli_case(inside_exact_not_built COMMAND inside ARGS ${inside_args} --test exact
-                 EXPECT_ERROR "--test exact: the exact test is not in this build yet")
 
 # find_package(polyhit) from an outside project, against a fresh install.
 set(consumer_flags "")

@@ -30,11 +30,12 @@ struct Windings {
 };
 
 template <class Soup, class Test = decltype(InsideOptions<TriangleTest>{}.test)>
-Windings windings(const Soup& soup, const Points& p, Model model = Model::automatic, Isa isa = Isa::best) {
+Windings windings(const Soup& soup, const Points& p, Model model = Model::automatic, Isa isa = Isa::best,
+                  TriangleTest test = TriangleTest::watertight) {
   Windings out(p.size());
   if constexpr (std::is_same_v<Soup, TriangleSoup>) {
     InsideOptions<TriangleTest> o;
-    o.model = model, o.isa = isa;
+    o.model = model, o.isa = isa, o.test = test;
     winding_numbers(soup, p.view(), out.view(), o);
   } else {
     InsideOptions<PolygonTest> o;
@@ -154,6 +155,20 @@ TEST(Inside, PointsOnLinesThroughVerticesAgreeWithCgal) {
   expect_matches_cgal(TriangleSoup(s.positions, s.indices), {s}, vertex_lines(s, scaled(20000), 14));
   const scenes::Mesh sp = scenes::sphere(3, {0, 0, 0}, 1.f);
   expect_matches_cgal(TriangleSoup(sp.positions, sp.indices), {sp}, vertex_grid(sp, scaled(20000), 5));
+}
+
+TEST(Inside, TheExactTestAgreesWithCgalOnLinesThroughVertices) {
+  // exact's tie rule claims a line through a shared vertex exactly once, like watertight's
+  const scenes::Mesh s = spot();
+  const TriangleSoup soup(s.positions, s.indices);
+  const Judge judge({s});
+  for (const Points& p : {vertex_lines(s, scaled(5000), 24), random_points(s, scaled(5000), 25)}) {
+    const Windings ref = windings(soup, p, Model::soup, Isa::scalar, TriangleTest::exact);
+    EXPECT_GT(expect_agrees_with_cgal(judge, p, ref), p.size() / 3);
+    const Windings w = windings(soup, p, Model::embree, Isa::best, TriangleTest::exact);
+    EXPECT_EQ(w.w, ref.w);
+    EXPECT_EQ(w.on, ref.on);
+  }
 }
 
 TEST(Inside, MeshesFarFromTheOriginAgreeWithCgal) {

@@ -22,8 +22,8 @@ namespace {
 struct TriangleMesh {
   const TriangleSoup& soup;
   static constexpr detail::PrimKind kind = detail::PrimKind::triangles;
-  static bool consistent(TriangleTest t) { return t == TriangleTest::watertight; }
-  static constexpr const char* consistent_names = "watertight";
+  static bool consistent(TriangleTest t) { return t == TriangleTest::watertight || t == TriangleTest::exact; }
+  static constexpr const char* consistent_names = "watertight or exact";
   detail::UnmatchedEdge check() const {
     const bool faces = soup.from_faces();
     return detail::unmatched_edge(
@@ -198,9 +198,11 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   // Watertight's t is within 2^-10 |t| + 2^-16 (|o| + R) / |d| of the line's (infinity
   // norms, R the scene's largest |coordinate|: DepthRule in scene_drivers.hpp), so a
   // crossing at or ahead of p never has t below -2^-16 (|p| + R): the line can start at
-  // four times that behind p. Other tests have no such bound and trace the whole line.
+  // four times that behind p; exact's t is exact (tnear is inclusive), so it can too.
+  // Other tests have no such bound and trace the whole line.
   bool half_line = false;
-  if constexpr (std::is_same_v<Test, TriangleTest>) half_line = options.test == TriangleTest::watertight;
+  if constexpr (std::is_same_v<Test, TriangleTest>)
+    half_line = options.test == TriangleTest::watertight || options.test == TriangleTest::exact;
   const float behind = 0x1p-14f / std::max({std::abs(point_ray.x), std::abs(point_ray.y), std::abs(point_ray.z)});
   std::vector<Vec3> at(chunk);
   std::vector<std::uint8_t> on(chunk);

@@ -45,11 +45,10 @@ void run(const Soup& soup, const io::Obj& obj, const std::vector<Vec3>& p, Test 
 void inside_command(const InsideArgs& a) {
   const auto isa = parse_isa(a.isa);
   if (!isa) throw Error("--isa: unknown ISA '" + a.isa + "' (scalar, sse4_2, avx2, avx512, best)");
-  if (a.test == "exact")
-    throw Error("--test exact: the exact test is not in this build yet (watertight and winding are; see the README)");
   const io::Obj obj = io::read_obj(a.scene);
   const std::vector<Vec3> points = io::read_points_csv(a.points);
-  if (a.test == "watertight") run(*triangle_soup(obj, a.scene), obj, points, TriangleTest::watertight, a, *isa);
+  if (a.test != "winding")
+    run(*triangle_soup(obj, a.scene), obj, points, *parse_test<TriangleTest>(a.test), a, *isa);
   else run(*polygon_soup(obj, a.scene, NonPlanar::refuse, PolygonTest::winding), obj, points, PolygonTest::winding, a, *isa);
 }
 

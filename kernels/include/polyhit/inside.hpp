@@ -20,7 +20,7 @@
 // (on the silhouette seen along point_ray) is flagged only if the tie rule gives that
 // touch a record, and a point on a face parallel to point_ray is not flagged.
 //
-// Tests: TriangleTest::watertight and PolygonTest::winding, the ones whose tie rule is
+// Tests: TriangleTest::watertight and exact, and PolygonTest::winding, the ones whose tie rule is
 // consistent between neighbours; any other throws polyhit::Error.
 // Throws polyhit::Error (before writing any output) for a mesh that is not closed (a
 // boundary, non-manifold or inconsistently oriented edge, named) unless allow_open, for

@@ -202,11 +202,16 @@ if(POLYHIT_LIBFUZZER)
   target_link_options(polyhit_libfuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
-# The same binaries with the ISA forced through the environment.
+# The same binaries with the ISA forced through the environment; on a CPU without it they
+# skip (support/forced_isa.cpp), and ctest says so.
+foreach(t triangle_cases_test polygon_cases_test agreement_test)
+  target_sources(${t} PRIVATE support/forced_isa.cpp)
+endforeach()
 foreach(isa sse4_2 avx2)
   foreach(t triangle_cases_test polygon_cases_test agreement_test)
     add_test(NAME ${t}_POLYHIT_ISA_${isa} COMMAND ${t})
-    set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}")
+    set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}"
+                         SKIP_REGULAR_EXPRESSION "this CPU lacks it, so the forced run is skipped")
   endforeach()
 endforeach()
 # fuzz and sweep JSON go through the same whole-or-nothing writer as the CLI's CSV

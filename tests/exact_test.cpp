@@ -92,11 +92,23 @@ TEST(ExactTest, TheCloserHitWinsEvenWhenBothRoundToTheSameT) {
   Rays rays;
   rays.add({x, 0, 2}, {0, 0, -1});
   rays.add({x, 0, 0}, {0, 0, 1});  // from below, triangle 0 is the closer one
-  const Hits h = exact_hits(make_triangles(tris), rays);
+  const TriangleSoup soup = make_triangles(tris);
+  const Hits h = exact_hits(soup, rays);
   EXPECT_EQ(h.prim[0], 1u);
   EXPECT_EQ(h.t[0], 1.f);
   EXPECT_EQ(h.prim[1], 0u);
   EXPECT_EQ(h.t[1], 1.f);
+  // and all_hits lists the two in exact order, so its first record is the closest hit
+  AllHits all;
+  TriangleOptions o;
+  o.test = TriangleTest::exact;
+  all_hits(soup, rays.view(), all, o);
+  ASSERT_EQ(all.of(0).size(), 2u);
+  EXPECT_EQ(all.of(0)[0].prim, 1u);
+  EXPECT_EQ(all.of(0)[1].prim, 0u);
+  ASSERT_EQ(all.of(1).size(), 2u);
+  EXPECT_EQ(all.of(1)[0].prim, 0u);
+  EXPECT_EQ(all.of(1)[1].prim, 1u);
 }
 
 TEST(ExactTest, TUAndVAreCorrectlyRounded) {

@@ -1,7 +1,10 @@
 #include "polyhit/all_hits.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <type_traits>
 
+#include "polyhit/triangle/exact_lane.hpp"
 #include "submit.hpp"
 
 namespace polyhit {
@@ -16,22 +19,43 @@ bool before(const HitRecord& a, const HitRecord& b) {
   return a.fan < b.fan;
 }
 
+// The sign of t_a - t_b, exactly, for the exact test's hits on triangles a and b.
+int exact_order(const TriangleSoup& soup, const RayView& r, std::size_t i, std::uint32_t a, std::uint32_t b) {
+  const auto floats = [&](std::uint32_t p, float (&v)[9]) {
+    const auto& c = soup.triangle(p);
+    for (int k = 0; k < 3; ++k) v[3 * k] = c[k].x, v[3 * k + 1] = c[k].y, v[3 * k + 2] = c[k].z;
+  };
+  float va[9], vb[9];
+  floats(a, va), floats(b, vb);
+  const float tmax = std::numeric_limits<float>::max();
+  const triangle::exact_lane::Ray ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
+                                      std::max(r.tnear[i], -tmax), std::min(r.tfar[i], tmax)};
+  return triangle::exact_lane::compare_t(ray, va, vb);
+}
+
 // Rays arrive in the drivers' order (bucketed by axis), each one's hits together: they
-// are staged (as faces, for a soup of parts: detail::part_to_face), sorted per ray, and
-// laid out in ray order at the end.
+// are staged, sorted per ray, and laid out in ray order at the end (as faces, for a soup
+// of parts: detail::part_to_face; a face's parts are in index order, so sorting by part
+// sorts by face, then fan). The exact test's hits at one float t are sorted by exact t.
 template <class Soup>
 class Collector final : public detail::HitSink {
  public:
-  Collector(std::size_t rays, const Soup& soup) : start_(rays, 0), count_(rays, 0), soup_(soup) {}
+  Collector(const RayView& rays, const Soup& soup, bool exact)
+      : start_(rays.count, 0), count_(rays.count, 0), soup_(soup), rays_(rays), exact_(exact) {}
 
-  void add(std::size_t, const HitRecord& hit) override {
-    staged_.push_back(hit);
-    if (detail::has_parts(soup_)) detail::part_to_face(soup_, staged_.back().prim, staged_.back().fan);
-  }
+  void add(std::size_t, const HitRecord& hit) override { staged_.push_back(hit); }
   void end_ray(std::size_t ray) override {
     start_[ray] = open_;
     count_[ray] = staged_.size() - open_;
-    std::sort(staged_.begin() + static_cast<std::ptrdiff_t>(open_), staged_.end(), before);
+    const auto first = staged_.begin() + static_cast<std::ptrdiff_t>(open_);
+    std::sort(first, staged_.end(), [&](const HitRecord& a, const HitRecord& b) {
+      if constexpr (std::is_same_v<Soup, TriangleSoup>)
+        if (exact_ && a.t == b.t && a.prim != b.prim)
+          if (const int order = exact_order(soup_, rays_, ray, a.prim, b.prim)) return order < 0;
+      return before(a, b);
+    });
+    if (detail::has_parts(soup_))
+      for (auto h = first; h != staged_.end(); ++h) detail::part_to_face(soup_, h->prim, h->fan);
     open_ = staged_.size();
   }
 
@@ -50,12 +74,16 @@ class Collector final : public detail::HitSink {
   std::vector<std::size_t> start_, count_;
   std::size_t open_ = 0;
   const Soup& soup_;
+  const RayView& rays_;
+  bool exact_;
 };
 
 template <class Soup, class Test>
 void collect(const Soup& soup, detail::PrimKind kind, const RayView& rays, AllHits& out, const Options<Test>& options) {
   detail::check_rays(rays);  // before the per-ray bookkeeping is sized by rays.count
-  Collector<Soup> collector(rays.count, soup);
+  bool exact = false;
+  if constexpr (std::is_same_v<Test, TriangleTest>) exact = options.test == TriangleTest::exact;
+  Collector<Soup> collector(rays, soup, exact);
   detail::submit(soup, kind, rays, nullptr, nullptr, options, {}, &collector);
   collector.finish(out);  // only now, so a throw above leaves `out` as it was
 }

@@ -189,12 +189,15 @@ struct Best {
 template <class Method>
 inline constexpr bool exact_order = requires { requires Method::exact_order; };
 
+// (templates whose arguments do not name the ISA have internal linkage: see simd/lanes.hpp)
+namespace {
 // Ray i of the job as the exact hooks take it (tnear and tfar clamped, as in the lanes).
 template <class Method>
 typename Method::ScalarRay scalar_ray(const RayView& r, std::size_t i) {
   return {{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]}, clamp_tnear(r.tnear[i]),
           clamp_tfar(r.tfar[i])};
 }
+}  // namespace
 
 // Rays in lanes, spilled for the hooks.
 template <class Method, class Arch>
@@ -240,15 +243,18 @@ typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Ca
   return simd::load_mask_lanes<Arch>(out);
 }
 
+namespace {
 // A hit's t, u and v, from Method::refine.
 template <class Method>
 void finish_lane(const Prepared& P, const typename Method::ScalarRay& ray, std::int32_t prim, float& t, float& u,
                  float& v) {
   Method::refine(ray, P.head.data() + std::size_t(prim) * P.head_floats, t, u, v);
 }
+}  // namespace
 
 // ---- layout (a): W rays in the lanes, each primitive broadcast in turn ----
 
+namespace {
 template <class Method>
 void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uint32_t prim, std::uint32_t fan) {
   const HitView& h = job.hits;
@@ -266,6 +272,7 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
   }
   write_hit(h, i, t, u, v, prim, fan);
 }
+}  // namespace
 
 // The exact t, u, v of each lane's closest hit (u = v = 0 on a miss, as for the others).
 template <class Method, class Arch>

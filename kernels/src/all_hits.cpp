@@ -1,7 +1,6 @@
 #include "polyhit/all_hits.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <type_traits>
 
 #include "polyhit/triangle/exact_lane.hpp"
@@ -27,9 +26,9 @@ int exact_order(const TriangleSoup& soup, const RayView& r, std::size_t i, std::
   };
   float va[9], vb[9];
   floats(a, va), floats(b, vb);
-  const float tmax = std::numeric_limits<float>::max();
+  // compare_t reads the line only (o and d), so tnear and tfar need no clamping here
   const triangle::exact_lane::Ray ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
-                                      std::max(r.tnear[i], -tmax), std::min(r.tfar[i], tmax)};
+                                      r.tnear[i], r.tfar[i]};
   return triangle::exact_lane::compare_t(ray, va, vb);
 }
 

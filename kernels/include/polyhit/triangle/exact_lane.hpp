@@ -30,7 +30,8 @@ void depth_terms(const float* v, float* out);
 // The triangle v[0..8] = (v0, v1, v2): does the ray hit it (front faces only with cull)?
 Decision decide(const Ray& ray, const float* v, bool cull);
 
-// The sign of t_a - t_b, exactly, for two triangles the ray hits.
+// The sign of t_a - t_b, exactly, for two triangles the ray hits (it reads the line,
+// o and d, only: not tnear or tfar).
 int compare_t(const Ray& ray, const float* va, const float* vb);
 
 // The hit's t, u and v (barycentrics of v1 and v2), each correctly rounded (to nearest,

@@ -7,6 +7,8 @@ add_library(polyhit_kernels STATIC
   src/dispatch.cpp
   src/embree_bvh.cpp
   src/exact_side.cpp
+  src/exact_arith.cpp
+  src/exact_polygon.cpp
   src/exact_triangle.cpp
   src/faces.cpp
   src/inside.cpp

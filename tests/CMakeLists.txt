@@ -11,6 +11,7 @@ endfunction()
 polyhit_test(triangle_cases_test)
 polyhit_test(polygon_cases_test)
 polyhit_test(exact_test)
+polyhit_test(exact_polygon_test)
 polyhit_test(ray_structs_test)
 target_link_libraries(ray_structs_test PRIVATE polyhit_scenes)
 # the identity test runs once per ISA, so that ctest spreads it over the cores
@@ -91,6 +92,16 @@ polyhit_cli_case(unknown_model ARGS ${scene} --test watertight --model bvh EXPEC
 polyhit_cli_case(culled ARGS ${scene} --test watertight --cull GOLDEN trace_culled.csv)
 polyhit_cli_case(quads_halfspace ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test halfspace
                  GOLDEN trace_quads_halfspace.csv)
+# exact on quads.obj: ray 0, on the diagonal, goes by the tie rule (the line moved to +x)
+# to fan triangle 0, (0,0),(1,0),(1,1), at u = 0 and v = 1/4; the rest as halfspace
+foreach(fill nonzero even_odd)
+  polyhit_cli_case(quads_exact_${fill} ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test exact
+                   --fill ${fill} GOLDEN trace_quads_exact.csv)
+endforeach()
+polyhit_cli_case(unknown_fill ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test exact --fill odd
+                 EXPECT_ERROR "--fill: odd not in")
+polyhit_cli_case(winding_even_odd ARGS --scene ${cli_dir}/quads.obj --rays ${cli_dir}/rays.csv --test winding
+                 --fill even_odd EXPECT_ERROR "the winding test counts the nonzero rule only")
 polyhit_cli_case(unknown_test ARGS ${scene} --test bogus EXPECT_ERROR "unknown test 'bogus'")
 polyhit_cli_case(missing_scene ARGS --scene ${cli_dir}/nope.obj --rays ${cli_dir}/rays.csv --test watertight
                  EXPECT_ERROR "nope.obj: cannot open the file")

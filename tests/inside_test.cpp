@@ -31,7 +31,7 @@ struct Windings {
 
 template <class Soup, class Test = decltype(InsideOptions<TriangleTest>{}.test)>
 Windings windings(const Soup& soup, const Points& p, Model model = Model::automatic, Isa isa = Isa::best,
-                  TriangleTest test = TriangleTest::watertight) {
+                  TriangleTest test = TriangleTest::watertight, PolygonTest poly_test = PolygonTest::winding) {
   Windings out(p.size());
   if constexpr (std::is_same_v<Soup, TriangleSoup>) {
     InsideOptions<TriangleTest> o;
@@ -39,7 +39,7 @@ Windings windings(const Soup& soup, const Points& p, Model model = Model::automa
     winding_numbers(soup, p.view(), out.view(), o);
   } else {
     InsideOptions<PolygonTest> o;
-    o.model = model, o.isa = isa;
+    o.model = model, o.isa = isa, o.test = poly_test;
     winding_numbers(soup, p.view(), out.view(), o);
   }
   return out;
@@ -190,6 +190,21 @@ TEST(Inside, BoxesOfQuadsAgreeWithCgalAsTrianglesAndAsPolygons) {
   expect_matches_cgal(PolygonSoup(m.positions, m.offsets, m.indices), shells, p);
   expect_matches_cgal(TriangleSoup(m.positions, m.offsets, m.indices), shells, vertex_lines(m, 3000, 9));
   expect_matches_cgal(PolygonSoup(m.positions, m.offsets, m.indices), shells, vertex_lines(m, 3000, 9));
+}
+
+TEST(Inside, ThePolygonExactTestAgreesWithCgalOnBoxesOfQuadsThroughTheirVertices) {
+  const std::vector<scenes::Mesh> shells = {scenes::box({-1, -1, -1}, {1, 1, 1}),
+                                            scenes::box({-0.5f, -0.25f, -0.5f}, {0.5f, 0.25f, 0.75f})};
+  const scenes::Mesh m = joined(shells);
+  const PolygonSoup soup(m.positions, m.offsets, m.indices);
+  const Judge judge(shells);
+  for (const Points& p : {vertex_lines(m, 3000, 26), random_points(m, scaled(5000), 27)}) {
+    const Windings ref = windings(soup, p, Model::soup, Isa::scalar, TriangleTest::watertight, PolygonTest::exact);
+    EXPECT_GT(expect_agrees_with_cgal(judge, p, ref), p.size() / 3);
+    const Windings w = windings(soup, p, Model::embree, Isa::best, TriangleTest::watertight, PolygonTest::exact);
+    EXPECT_EQ(w.w, ref.w);
+    EXPECT_EQ(w.on, ref.on);
+  }
 }
 
 TEST(Inside, NestedShellsHaveWindingTwoAndFillRulesDiffer) {

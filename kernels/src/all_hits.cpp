@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <type_traits>
 
-#include "polyhit/triangle/exact_lane.hpp"
+#include "methods.hpp"
+#include "prepared.hpp"
+#include "soup_access.hpp"
 #include "submit.hpp"
 
 namespace polyhit {
@@ -18,18 +20,27 @@ bool before(const HitRecord& a, const HitRecord& b) {
   return a.fan < b.fan;
 }
 
-// The sign of t_a - t_b, exactly, for the exact test's hits on triangles a and b.
-int exact_order(const TriangleSoup& soup, const RayView& r, std::size_t i, std::uint32_t a, std::uint32_t b) {
-  const auto floats = [&](std::uint32_t p, float (&v)[9]) {
-    const auto& c = soup.triangle(p);
-    for (int k = 0; k < 3; ++k) v[3 * k] = c[k].x, v[3 * k + 1] = c[k].y, v[3 * k + 2] = c[k].z;
-  };
-  float va[9], vb[9];
-  floats(a, va), floats(b, vb);
-  // compare_t reads the line only (o and d), so tnear and tfar need no clamping here
-  const triangle::exact_lane::Ray ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
-                                      r.tnear[i], r.tfar[i]};
-  return triangle::exact_lane::compare_t(ray, va, vb);
+// The exact tests' order of two hits on one ray: the sign of t_a - t_b (Method::order_t),
+// over the soup's prepared data.
+struct ExactOrder {
+  const detail::Prepared* prims = nullptr;  // null for the other tests
+  int (*order)(const triangle::exact_lane::Ray&, const simd::PrimRecord&, const simd::PrimRecord&) = nullptr;
+
+  int operator()(const RayView& r, std::size_t i, std::uint32_t a, std::uint32_t b) const {
+    // order_t reads the line only (o and d), so tnear and tfar need no clamping here
+    const triangle::exact_lane::Ray ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
+                                        r.tnear[i], r.tfar[i]};
+    return order(ray, prims->record(a), prims->record(b));
+  }
+};
+
+template <class Soup, class Test>
+ExactOrder exact_order_of(const Soup& soup, Test test) {
+  ExactOrder out;
+  detail::with_method(test, [&]<class Method>() {
+    if constexpr (exact_order<Method>) out = {&detail::prepared(soup, test), &Method::order_t};
+  });
+  return out;
 }
 
 // Rays arrive in the drivers' order (bucketed by axis), each one's hits together: they
@@ -39,7 +50,7 @@ int exact_order(const TriangleSoup& soup, const RayView& r, std::size_t i, std::
 template <class Soup>
 class Collector final : public detail::HitSink {
  public:
-  Collector(const RayView& rays, const Soup& soup, bool exact)
+  Collector(const RayView& rays, const Soup& soup, ExactOrder exact)
       : start_(rays.count, 0), count_(rays.count, 0), soup_(soup), rays_(rays), exact_(exact) {}
 
   void add(std::size_t, const HitRecord& hit) override { staged_.push_back(hit); }
@@ -48,9 +59,8 @@ class Collector final : public detail::HitSink {
     count_[ray] = staged_.size() - open_;
     const auto first = staged_.begin() + static_cast<std::ptrdiff_t>(open_);
     std::sort(first, staged_.end(), [&](const HitRecord& a, const HitRecord& b) {
-      if constexpr (std::is_same_v<Soup, TriangleSoup>)
-        if (exact_ && a.t == b.t && a.prim != b.prim)
-          if (const int order = exact_order(soup_, rays_, ray, a.prim, b.prim)) return order < 0;
+      if (exact_.prims && a.t == b.t && a.prim != b.prim)
+        if (const int order = exact_(rays_, ray, a.prim, b.prim)) return order < 0;
       return before(a, b);
     });
     if (detail::has_parts(soup_))
@@ -74,15 +84,13 @@ class Collector final : public detail::HitSink {
   std::size_t open_ = 0;
   const Soup& soup_;
   const RayView& rays_;
-  bool exact_;
+  ExactOrder exact_;
 };
 
 template <class Soup, class Test>
 void collect(const Soup& soup, detail::PrimKind kind, const RayView& rays, AllHits& out, const Options<Test>& options) {
   detail::check_rays(rays);  // before the per-ray bookkeeping is sized by rays.count
-  bool exact = false;
-  if constexpr (std::is_same_v<Test, TriangleTest>) exact = options.test == TriangleTest::exact;
-  Collector<Soup> collector(rays, soup, exact);
+  Collector<Soup> collector(rays, soup, exact_order_of(soup, options.test));
   detail::submit(soup, kind, rays, nullptr, nullptr, options, {}, &collector);
   collector.finish(out);  // only now, so a throw above leaves `out` as it was
 }

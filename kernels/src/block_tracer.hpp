@@ -69,10 +69,10 @@ struct TracerBase {
   TracerBase(const Job& job, const Blocks& B_, std::size_t i, int key)
       : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)), rays(job.rays), ray(i) {}
 
-  // A hit on primitive prim, as the caller gets it: exact_order methods refine t, u and v;
-  // the others divide U and V by den.
-  void finish(std::int32_t prim, float& t, float U, float V, float den, float& u, float& v) const {
-    if constexpr (exact_order<Method>) finish_lane<Method>(P, scalar_ray<Method>(rays, ray), prim, t, u, v);
+  // A hit on primitive prim, as the caller gets it: exact_order methods refine t, u, v and
+  // fan; the others divide U and V by den.
+  void finish(std::int32_t prim, float& t, float U, float V, float den, float& u, float& v, std::int32_t& fan) const {
+    if constexpr (exact_order<Method>) finish_lane<Method>(P, scalar_ray<Method>(rays, ray), prim, t, u, v, fan);
     else u = U / den, v = V / den;
   }
 };
@@ -133,17 +133,10 @@ struct BlockTracer : TracerBase<Method_, Arch> {
   // Whether lane j's hit beats lane w's: the smaller t (exactly, for exact_order), ties
   // to the lower prim.
   bool closer_lane(const typename Best<Arch>::Spilled& s, std::size_t j, std::size_t w) const {
-    if constexpr (exact_order<Method>) {
-      // U holds the bound on |t~ - t|
-      if (s.t[j] + s.U[j] < s.t[w] - s.U[w]) return true;
-      if (s.t[j] - s.U[j] > s.t[w] + s.U[w]) return false;
-      const int order = Method::order_t(scalar_ray<Method>(this->rays, this->ray),
-                                        P.head.data() + std::size_t(s.prim[j]) * P.head_floats,
-                                        P.head.data() + std::size_t(s.prim[w]) * P.head_floats);
-      if (order != 0) return order < 0;
-    } else {
-      if (s.t[j] != s.t[w]) return s.t[j] < s.t[w];
-    }
+    if constexpr (exact_order<Method>)  // U holds the bound on |t~ - t|
+      return exact_beats<Method>(scalar_ray<Method>(this->rays, this->ray), P, s.prim[j], s.t[j], s.U[j], s.prim[w],
+                                 s.t[w], s.U[w]);
+    if (s.t[j] != s.t[w]) return s.t[j] < s.t[w];
     return s.prim[j] < s.prim[w];
   }
 
@@ -160,9 +153,10 @@ struct BlockTracer : TracerBase<Method_, Arch> {
         if (s.prim[j] >= 0 && (w == W || closer_lane(s, j, w))) w = j;
       // some lane hit, so w < W
       float t = s.t[w], u, v;
-      this->finish(s.prim[w], t, s.U[w], s.V[w], s.den[w], u, v);
+      std::int32_t fan = s.fan[w];
+      this->finish(s.prim[w], t, s.U[w], s.V[w], s.den[w], u, v, fan);
       emit_hit<Method>(job, i, t, u, v, static_cast<std::uint32_t>(s.prim[w]),
-               Method::reports_fan ? static_cast<std::uint32_t>(s.fan[w]) : 0u);
+                       Method::reports_fan ? static_cast<std::uint32_t>(fan) : 0u);
     }
   }
 };

@@ -2,6 +2,8 @@
 // Included only by the per-ISA translation units (kernels_<isa>.cpp).
 #pragma once
 
+#include <optional>
+
 #include "job.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/ray_axis.hpp"
@@ -186,8 +188,7 @@ struct Best {
 // Their candidates carry t~ and a bound on |t~ - t| (in U). Two hits are ordered by the
 // bounds where those are apart, else exactly by Method::order_t; the closest one's t, u
 // and v come from Method::refine.
-template <class Method>
-inline constexpr bool exact_order = requires { requires Method::exact_order; };
+// (polyhit::exact_order, in polyhit/method.hpp)
 
 // (templates whose arguments do not name the ISA have internal linkage: see simd/lanes.hpp)
 namespace {
@@ -212,8 +213,30 @@ struct SpilledRays {
   }
 };
 
-// The lanes where candidate (c, pid) beats best: the smaller exact t, ties to the lower
-// prim. ray_of(j) is lane j's ray.
+namespace {
+// The exact order: whether hit (t_p, bound U_p) on primitive p beats (t_q, U_q) on q, the
+// smaller exact t, ties to the lower prim. The bounds decide where they are apart; else
+// Method::order_t.
+template <class Method>
+bool exact_beats(const typename Method::ScalarRay& ray, const Prepared& P, std::int32_t p, float tp, float Up,
+                 std::int32_t q, float tq, float Uq) {
+  if (tp + Up < tq - Uq) return true;
+  if (tp - Up > tq + Uq) return false;
+  if (const int order = Method::order_t(ray, P.record(std::size_t(p)), P.record(std::size_t(q)))) return order < 0;
+  return p < q;
+}
+
+// A hit's t, u, v and fan, from Method::refine.
+template <class Method>
+void finish_lane(const Prepared& P, const typename Method::ScalarRay& ray, std::int32_t prim, float& t, float& u,
+                 float& v, std::int32_t& fan) {
+  std::uint32_t f = 0;
+  Method::refine(ray, P.record(std::size_t(prim)), t, u, v, f);
+  fan = static_cast<std::int32_t>(f);
+}
+}  // namespace
+
+// The lanes where candidate (c, pid) beats best (exact_beats). ray_of(j) is lane j's ray.
 template <class Method, class Arch, class RayOf>
 typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Candidate<Arch>& c,
                                      typename lanes<Arch>::I pid, const Best<Arch>& best, const Prepared& P,
@@ -225,32 +248,16 @@ typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Ca
   if (simd::none(unsure)) return sure;
   constexpr std::size_t W = lanes<Arch>::width;
   bool lane[W], out[W];
-  alignas(64) std::int32_t p[W], q[W];
+  alignas(64) std::int32_t p[W];
   simd::store_mask_lanes<Arch>(lane, unsure);
   simd::store_mask_lanes<Arch>(out, sure);
   simd::store_int_lanes<Arch>(p, pid);
-  simd::store_int_lanes<Arch>(q, best.prim);
-  for (std::size_t j = 0; j < W; ++j) {
-    if (!lane[j]) continue;
-    if (q[j] < 0) {
-      out[j] = true;
-      continue;
-    }
-    const int order = Method::order_t(ray_of(j), P.head.data() + std::size_t(p[j]) * P.head_floats,
-                                      P.head.data() + std::size_t(q[j]) * P.head_floats);
-    out[j] = order < 0 || (order == 0 && p[j] < q[j]);
-  }
+  const simd::LaneArray<Arch> t(c.t), U(c.U);
+  const auto s = best.spill();
+  for (std::size_t j = 0; j < W; ++j)
+    if (lane[j]) out[j] = s.prim[j] < 0 || exact_beats<Method>(ray_of(j), P, p[j], t[j], U[j], s.prim[j], s.t[j], s.U[j]);
   return simd::load_mask_lanes<Arch>(out);
 }
-
-namespace {
-// A hit's t, u and v, from Method::refine.
-template <class Method>
-void finish_lane(const Prepared& P, const typename Method::ScalarRay& ray, std::int32_t prim, float& t, float& u,
-                 float& v) {
-  Method::refine(ray, P.head.data() + std::size_t(prim) * P.head_floats, t, u, v);
-}
-}  // namespace
 
 // ---- layout (a): W rays in the lanes, each primitive broadcast in turn ----
 
@@ -263,27 +270,26 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
     // correctly rounded t keeps exact order but for equal floats: those are ordered exactly
     // (when the written hit is one of this soup's primitives)
     if constexpr (exact_order<Method>)
-      if (t == h.t[i] && h.prim[i] < job.prims->prims) {
-        const int order = Method::order_t(scalar_ray<Method>(job.rays, i), job.prims->head.data() + std::size_t(prim) * job.prims->head_floats,
-                                          job.prims->head.data() + std::size_t(h.prim[i]) * job.prims->head_floats);
-        closer = order < 0 || (order == 0 && prim < h.prim[i]);
-      }
+      if (t == h.t[i] && h.prim[i] < job.prims->prims)
+        closer = exact_beats<Method>(scalar_ray<Method>(job.rays, i), *job.prims, std::int32_t(prim), t, 0.f,
+                                     std::int32_t(h.prim[i]), h.t[i], 0.f);
     if (!closer) return;
   }
   write_hit(h, i, t, u, v, prim, fan);
 }
 }  // namespace
 
-// The exact t, u, v of each lane's closest hit (u = v = 0 on a miss, as for the others).
+// The exact t, u, v and fan of each lane's closest hit (u = v = 0 on a miss, as for the others).
 template <class Method, class Arch>
 [[gnu::noinline]] void finish_exact(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch>& best) {
   auto s = best.spill();
   const SpilledRays<Method, Arch> ray(rays);
   for (std::size_t j = 0; j < lanes<Arch>::width; ++j) {
     if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
-    else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j]);
+    else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j], s.fan[j]);
   }
   best.t = simd::load_lanes<Arch>(s.t);
+  best.fan = simd::load_int_lanes<Arch>(s.fan);
   best.U = simd::load_lanes<Arch>(s.U);
   best.V = simd::load_lanes<Arch>(s.V);
 }
@@ -306,6 +312,8 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
     }
     any = valid & !todo;
   } else {
+    // exact_closer's rays (only named, not built, for the other methods)
+    [[maybe_unused]] std::conditional_t<exact_order<Method>, std::optional<SpilledRays<Method, Arch>>, char> spilled{};
     for (std::size_t p = first; p < last; ++p) {
       const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
                                      P.slot_floats, P.count[p]};
@@ -314,8 +322,10 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
       // perform closest test: strict, so the lowest index wins a tie
       M closer;
       if constexpr (exact_order<Method>) {
-        closer = exact_closer<Method, Arch>(hit, c, I(static_cast<std::int32_t>(p)), best, P,
-                                            [&](std::size_t j) { return SpilledRays<Method, Arch>(lanes_in)[j]; });
+        closer = exact_closer<Method, Arch>(hit, c, I(static_cast<std::int32_t>(p)), best, P, [&](std::size_t j) {
+          if (!spilled) spilled.emplace(lanes_in);  // once per packet, and only if needed
+          return (*spilled)[j];
+        });
       } else {
         closer = hit & (c.t < best.t);
       }

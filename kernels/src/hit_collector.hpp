@@ -52,12 +52,12 @@ struct HitCollector : TracerBase<Method_, Arch> {
     simd::store_lanes<Arch>(V, c.V);
     simd::store_lanes<Arch>(den, c.den);
     simd::store_int_lanes<Arch>(p, pid);
-    if constexpr (Method::reports_fan) simd::store_int_lanes<Arch>(fan, c.fan);
+    simd::store_int_lanes<Arch>(fan, c.fan);
     for (std::size_t j = 0; j < W; ++j) {
       if (!is_hit[j]) continue;
       // t, u, v: the same finish as BlockTracer::write, so the same bits
       float u, v;
-      this->finish(p[j], t[j], U[j], V[j], den[j], u, v);
+      this->finish(p[j], t[j], U[j], V[j], den[j], u, v, fan[j]);
       sink.add(ray, HitRecord{t[j], u, v, static_cast<std::uint32_t>(p[j]),
                               Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u, is_front[j] ? 1 : -1});
     }

@@ -41,8 +41,8 @@ struct TriangleMesh {
 struct PolygonMesh {
   const PolygonSoup& soup;
   static constexpr detail::PrimKind kind = detail::PrimKind::polygons;
-  static bool consistent(PolygonTest t) { return t == PolygonTest::winding; }
-  static constexpr const char* consistent_names = "winding";
+  static bool consistent(PolygonTest t) { return t == PolygonTest::winding || t == PolygonTest::exact; }
+  static constexpr const char* consistent_names = "winding or exact";
   detail::UnmatchedEdge check() const {
     return detail::unmatched_edge(
         soup.size(), [&](std::size_t p) { return loop(p); },
@@ -203,6 +203,8 @@ void run_winding(const Mesh& mesh, const PointView& points, const WindingView& o
   bool half_line = false;
   if constexpr (std::is_same_v<Test, TriangleTest>)
     half_line = options.test == TriangleTest::watertight || options.test == TriangleTest::exact;
+  else
+    half_line = options.test == PolygonTest::exact;
   const float behind = 0x1p-14f / std::max({std::abs(point_ray.x), std::abs(point_ray.y), std::abs(point_ray.z)});
   std::vector<Vec3> at(chunk);
   std::vector<std::uint8_t> on(chunk);

@@ -49,6 +49,7 @@ struct Job {
   std::size_t first = 0, last = 0;
   bool keep_closer = false;
   HitSink* sink = nullptr;  // all hits (all_hits.hpp), rather than the closest or any
+  bool even_odd = false;    // Fill::even_odd, for the polygon tests that read it (Method::EvenOdd)
 };
 
 // Run a job with the kernels of one architecture. The per-ISA translation units

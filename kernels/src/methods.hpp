@@ -5,6 +5,7 @@
 
 #include "polyhit/method.hpp"
 #include "polyhit/polygon/crossing.hpp"
+#include "polyhit/polygon/exact.hpp"
 #include "polyhit/polygon/fan_barycentric.hpp"
 #include "polyhit/polygon/halfspace.hpp"
 #include "polyhit/polygon/winding.hpp"
@@ -21,10 +22,12 @@ namespace polyhit::detail {
 #define POLYHIT_TRIANGLE_CASE(name, Method)                            \
   case TriangleTest::name:                                             \
     static_assert(TriangleMethod<triangle::Method>, #Method " is not a TriangleMethod"); \
+    static_assert(!exact_order<triangle::Method> || ExactOrderMethod<triangle::Method>); \
     return f.template operator()<triangle::Method>();
 #define POLYHIT_POLYGON_CASE(name, Method)                             \
   case PolygonTest::name:                                              \
     static_assert(PolygonMethod<polygon::Method>, #Method " is not a PolygonMethod"); \
+    static_assert(!exact_order<polygon::Method> || ExactOrderMethod<polygon::Method>); \
     return f.template operator()<polygon::Method>();
 
 // Throws naming a value outside the enum. Defined in tests.cpp: the per-ISA translation

@@ -7,6 +7,8 @@
 #include <new>
 #include <vector>
 
+#include "polyhit/simd/prim_record.hpp"
+
 namespace polyhit::detail {
 
 template <class T, std::size_t Align = 64>
@@ -70,6 +72,11 @@ struct Prepared {
   std::vector<std::size_t> slot_offset;   // per primitive, in floats
   aligned_vector<float> slots;
   bool uses_key = false;
+
+  // Primitive p's stored data, as the exact tests' hooks read it.
+  simd::PrimRecord record(std::size_t p) const {
+    return {head.data() + p * head_floats, slot_floats ? slots.data() + slot_offset[p] : nullptr, count[p]};
+  }
 
   const Blocks& blocks() const;           // built once, on first use
   // Blocks in index order, block b holding primitives [16 b, 16 b + 16): for leaf calls

@@ -14,7 +14,12 @@ void run_triangles(const Job& job) {
 
 template <class Arch>
 void run_polygons(const Job& job) {
-  with_method(static_cast<PolygonTest>(job.test), [&]<class Method>() { run_method<Method, Arch>(job); });
+  with_method(static_cast<PolygonTest>(job.test), [&]<class Method>() {
+    // a method with a fill rule of its choosing runs its even-odd variant for Fill::even_odd
+    if constexpr (requires { typename Method::EvenOdd; })
+      if (job.even_odd) return run_method<typename Method::EvenOdd, Arch>(job);
+    run_method<Method, Arch>(job);
+  });
 }
 
 }  // namespace polyhit::detail

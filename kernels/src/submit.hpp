@@ -25,6 +25,16 @@ inline void check_rays(const RayView& r) {
     throw Error("RayView: every array must be non-null when count > 0");
 }
 
+// A polygon test with the nonzero rule of its own cannot count even-odd (Fill).
+template <class Test>
+void check_fill(const Options<Test>& options) {
+  if constexpr (std::is_same_v<Test, PolygonTest>)
+    if (options.fill == Fill::even_odd &&
+        (options.test == PolygonTest::winding || options.test == PolygonTest::winding_angle))
+      throw Error(std::string("PolygonOptions::fill: the ") + std::string(to_string(options.test)) +
+                  " test counts the nonzero rule only; even_odd is the exact test's (or crossing's, which is even-odd)");
+}
+
 // Isa::best with no POLYHIT_ISA goes through xsimd::dispatch; anything else is forced.
 // The environment is read once: a leaf call per block must not pay for getenv.
 inline Isa kernel_isa(Isa requested) {
@@ -72,6 +82,7 @@ template <class Soup, class Test>
 void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView* hits, std::uint8_t* occ,
             const Options<Test>& options, Leaf leaf = {}, HitSink* sink = nullptr) {
   check_rays(rays);
+  check_fill(options);
   const Isa isa = kernel_isa(options.isa);
   const Prepared& prepared = detail::prepared(soup, options.test);  // may throw (non-convex)
   // a range in primitive lanes uses the index-ordered blocks, which the tests that group
@@ -102,6 +113,7 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
                   leaf.active ? leaf.first + leaf.count : soup.size(),
                   leaf.active,
                   sink};
+  job.even_odd = options.fill == Fill::even_odd;
   if (model != Model::soup) {
     const auto& spatial = spatial_model(soup, options.test, model);
     job.spatial = &spatial.blocks;

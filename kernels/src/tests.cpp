@@ -54,6 +54,14 @@ std::optional<Model> parse_model(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view to_string(Fill fill) { return fill == Fill::even_odd ? "even_odd" : "nonzero"; }
+
+std::optional<Fill> parse_fill(std::string_view name) {
+  for (Fill f : {Fill::nonzero, Fill::even_odd})
+    if (to_string(f) == name) return f;
+  return std::nullopt;
+}
+
 Model choose_model(Model requested, std::size_t prim_count) {
   if (requested != Model::automatic) return requested;
   if (prim_count <= soup_max_prims) return Model::soup;

@@ -1,5 +1,6 @@
 // polyhit trace --scene FILE.obj --rays FILE.csv --test NAME [--query closest|any|all] [--cull]
-//               [--isa NAME] [--model auto|soup|blocks|embree] [--nonplanar refuse|split] --out FILE.csv
+//               [--isa NAME] [--model auto|soup|blocks|embree] [--nonplanar refuse|split]
+//               [--fill nonzero|even_odd] --out FILE.csv
 #include <cstdio>
 #include <limits>
 #include <iostream>
@@ -17,7 +18,8 @@ namespace polyhit::cli {
 namespace {
 
 struct TraceArgs {
-  std::string scene, rays, test, query = "closest", isa = "best", model = "auto", nonplanar = "refuse", out;
+  std::string scene, rays, test, query = "closest", isa = "best", model = "auto", nonplanar = "refuse", fill = "nonzero",
+      out;
   bool cull = false;
 };
 
@@ -44,6 +46,7 @@ void run(const Soup& soup, const scenes::RaySet& rays, Test test, const TraceArg
   o.isa = isa;
   o.model = *parse_model(a.model);  // CLI11 checked the name
   o.cull_backfaces = a.cull;
+  o.fill = *parse_fill(a.fill);  // CLI11 checked the name
   io::OutputFile file(a.out);
   if (a.query == "all") {
     AllHits all;
@@ -94,9 +97,12 @@ void add_trace(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("trace", "Trace rays from a CSV file through an OBJ scene");
   cmd->add_option("--scene", args->scene, "Scene, Wavefront OBJ (v and f lines)")->required();
   cmd->add_option("--rays", args->rays, "Rays, CSV: ox,oy,oz,dx,dy,dz,tnear,tfar")->required();
-  cmd->add_option("--test", args->test, "Test: barycentric, halfspace, moller_trumbore, watertight, winding_angle, "
+  cmd->add_option("--test", args->test, "Test: barycentric, halfspace, moller_trumbore, watertight, exact, winding_angle, "
                                         "winding, crossing, fan_barycentric")
       ->required();
+  cmd->add_option("--fill", args->fill,
+                  "Polygons, the exact test: inside where the winding number is nonzero (the default) or odd (even_odd)")
+      ->check(CLI::IsMember({"nonzero", "even_odd"}));
   cmd->add_option("--query", args->query,
                   "closest (t, u, v), any (hit only) or all (every hit: ray,k,prim,t,u,v,facing, one row per hit)")
       ->check(CLI::IsMember({"closest", "any", "all"}));

@@ -291,7 +291,34 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
   return result;
 }
 
-RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull) {
+namespace {
+// Under the tie rule, the polygon's winding number about the line is the sum over the fan
+// triangles (v0, v[f+1], v[f+2]) of each one's: +-1 when the line crosses it (its three
+// perturbed sides agree), else 0, since the diagonals' sides cancel. `fan` is the first
+// fan triangle crossed, with its barycentrics u, v of v[f+1], v[f+2] (as for triangles).
+struct PerturbedWinding {
+  int winding = 0;
+  int fan = -1;
+  double u = 0, v = 0;
+};
+PerturbedWinding perturbed_winding(const Polygon& poly, const V3& o, const V3& d, const Ray& ray) {
+  PerturbedWinding out;
+  const V3 a = vec(poly.vertices[0]) - o;
+  for (std::size_t f = 0; f + 2 < poly.vertices.size(); ++f) {
+    const V3 b = vec(poly.vertices[f + 1]) - o, c = vec(poly.vertices[f + 2]) - o;
+    const int s = perturbed_side(a, b, d, ray);
+    if (s == 0 || perturbed_side(b, c, d, ray) != s || perturbed_side(c, a, d, ray) != s) continue;
+    out.winding += s;
+    if (out.fan < 0) {
+      const FT U = CGAL::determinant(b, c, d), V = CGAL::determinant(c, a, d), W = CGAL::determinant(a, b, d);
+      out.fan = int(f), out.u = to_float(V / (U + V + W)), out.v = to_float(W / (U + V + W));
+    }
+  }
+  return out;
+}
+}  // namespace
+
+RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull, Ties ties) {
   if (!ray_valid(ray)) return RayResult{false, {}, -1, false};
   const V3 o = vec(ray.o), d = vec(ray.d);
   // a 2D frame orthogonal to d (exact, not normalised): e1 = d x axis, e2 = d x e1
@@ -315,6 +342,14 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
     int winding = 0;
     bool boundary = false;
     const std::optional<int> fast = frame.ok ? fast_winding(poly.vertices, frame) : std::nullopt;
+    if (ties == Ties::perturb) {
+      const PerturbedWinding w = perturbed_winding(poly, o, d, ray);
+      if (!(rule == FillRule::nonzero ? w.winding != 0 : (w.winding % 2) != 0)) continue;
+      Hit h{p, Where::inside, w.winding, to_float(t), w.u, w.v, at_end, CGAL::is_negative(nd)};
+      h.fan = std::uint32_t(w.fan);
+      found.push_back({h, t});
+      continue;
+    }
     if (fast) {
       winding = *fast;
     } else {
@@ -351,6 +386,7 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
   }
   RayResult result = finish(found);
   result.margin = margin;
+  if (ties == Ties::perturb) result.closest_is_tie = false;
   return result;
 }
 

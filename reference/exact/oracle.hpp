@@ -39,9 +39,11 @@ struct Hit {
   Where where;          // triangles: inside, edge or vertex; polygons: inside or edge (any boundary)
   int winding;          // polygons: the winding number about the line (0 on the boundary)
   float t;              // correctly rounded
-  double u, v;          // triangles: barycentrics of v1, v2 (correctly rounded to float)
+  double u, v;          // barycentrics of v1, v2 (correctly rounded to float); polygons: of the fan
+                        // triangle (v0, v[fan+1], v[fan+2]), with the tie rule only (else 0)
   bool t_at_range_end;  // t == tnear or t == tfar exactly
   bool front;           // d.n < 0
+  std::uint32_t fan = 0;  // polygons, with the tie rule: the first fan triangle the line crosses
 };
 
 struct RayResult {
@@ -79,7 +81,10 @@ struct Polygon {
 };
 // A polygon counts as hit where its winding about the line is nonzero (`rule` nonzero)
 // or odd (even_odd); convex polygons have winding 0 or +-1, so for them both rules agree.
-RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull = false);
+// With the tie rule, the winding number is that of the perturbed line, from the fan
+// triangles' perturbed sides, and u, v are those of the first fan triangle it crosses.
+RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull = false,
+                         Ties ties = Ties::flag);
 
 // The oracle's view of one ray against one triangle, for --replay diagnoses.
 std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray);

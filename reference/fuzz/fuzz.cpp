@@ -219,7 +219,7 @@ int run(const Args& a) {
         for (Isa isa : isas) {
           Row& r = table[{t.name, isa}];
           r.prims = a.prims, r.test = t.name, r.isa = std::string(to_string(isa)), r.workload = wl;
-          r.uv_reported = t.reports_uv && !t.polygon;
+          r.uv_reported = t.reports_uv && (!t.polygon || t.exact);
           r.exact = t.exact;
           r.embree_compared = embree_complete;
           if (!refusal.empty()) {

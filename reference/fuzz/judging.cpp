@@ -29,7 +29,8 @@ std::vector<TestRef> tests_for(bool polygons, const std::string& which) {
                      t == TriangleTest::watertight || t == TriangleTest::exact, true, t == TriangleTest::exact});
   } else {
     for (PolygonTest t : all_polygon_tests)
-      out.push_back({std::string(to_string(t)), true, int(t), t == PolygonTest::winding, reports_barycentrics(t)});
+      out.push_back({std::string(to_string(t)), true, int(t), t == PolygonTest::winding || t == PolygonTest::exact,
+                     reports_barycentrics(t), t == PolygonTest::exact});
   }
   if (which != "all") {
     std::erase_if(out, [&](const TestRef& t) { return t.name != which; });
@@ -181,6 +182,14 @@ Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& s
   for (const exact::FillRule rule : {exact::FillRule::nonzero, exact::FillRule::even_odd})
     (rule == exact::FillRule::nonzero ? o.nonzero : o.even_odd) = judge_rays(
         rays.size(), threads, [&](std::size_t i) { return exact::trace_polygons(polys, exact_ray(i), rule); });
+  // the exact test's nonzero rule under its tie rule, which also gives u and v: where the
+  // line meets no polygon's closed region in range (no hit, no tie), it is a miss there too
+  o.perturbed = judge_rays(rays.size(), threads, [&](std::size_t i) {
+    if (!o.nonzero[i].hit && !o.nonzero[i].tie) return exact::RayResult{o.nonzero[i].valid, {}, -1, false};
+    return exact::trace_polygons(polys, exact_ray(i), exact::FillRule::nonzero, false, exact::Ties::perturb);
+  });
+  for (std::size_t i = 0; i < rays.size(); ++i)
+    o.perturbed[i].crossings = o.nonzero[i].crossings, o.perturbed[i].clear = o.nonzero[i].clear && !o.nonzero[i].tie;
   return o;
 }
 

@@ -54,7 +54,7 @@ struct TestRef {
   int id;           // TriangleTest or PolygonTest
   bool watertight;  // documented to partition shared edges and vertices
   bool reports_uv;
-  bool exact = false;  // TriangleTest::exact: judged on every ray, by the oracle with its tie rule
+  bool exact = false;  // TriangleTest::exact, PolygonTest::exact: judged on every ray, by the oracle with its tie rule
   bool even_odd() const { return polygon && id == int(PolygonTest::crossing); }
 };
 std::vector<TestRef> tests_for(bool polygons, const std::string& which);  // "all" or one name
@@ -105,8 +105,8 @@ void count_claims(const Truth& truth, int claims, std::size_t& cracks, std::size
 
 // The oracle over a whole case: the nonzero rule (triangles; winding tests), and for
 // polygons also the even-odd rule (the crossing test).
-// For triangles also `perturbed`: the exact test's tie rule (exact::Ties::perturb) decides
-// the boundary rays, so none is a tie.
+// Also `perturbed`: the exact test's tie rule (exact::Ties::perturb) decides the boundary
+// rays, so none is a tie (for polygons, by the nonzero rule, with u and v).
 struct Oracle {
   std::vector<Truth> nonzero, even_odd, perturbed;
   const std::vector<Truth>& for_test(const TestRef& t) const {

@@ -165,7 +165,7 @@ std::vector<std::string> violations(const std::vector<Record>& records) {
                       std::to_string(r.tally.uv_ulps_max) + ": more than 1 ulp from exact");
     }
     const bool partitions = (r.sweep == "shared-edges" && (r.test == "watertight" || r.test == "exact")) ||
-                            (r.sweep == "poly-shared-edges" && r.test == "winding");
+                            (r.sweep == "poly-shared-edges" && (r.test == "winding" || r.test == "exact"));
     if (partitions && (r.cracks || r.double_hits))
       out.push_back(where + std::to_string(r.cracks) + " cracks, " + std::to_string(r.double_hits) + " double hits");
     if (r.sweep == "sliver" && r.label == "collinear" && r.hits)

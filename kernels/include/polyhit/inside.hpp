@@ -55,8 +55,6 @@ struct WindingView {
   std::size_t count = 0;
 };
 
-enum class Fill { nonzero, even_odd };
-
 template <class Test>
 struct InsideOptions {
   Test test = default_test<Test>;

@@ -3,7 +3,8 @@
 // A method is a struct of static members, written once over lanes<Arch> (simd/lanes.hpp):
 //   buckets_rays_by_axis  the drivers hand it packets whose rays share one ray_axis_key
 //   groups_prims_by_axis  pack() returns a per-primitive key that test() is given
-//   reports_fan           test() sets Candidate::fan (polygons: the fan triangle)
+//   reports_fan           test() sets Candidate::fan (polygons: the fan triangle), or
+//                         for the exact-order methods (below), refine does
 //   prepare(ray, key)     per-ray set-up, hoisted out of the primitive loop
 //   pack(...)             the primitive's floats, once per soup; returns its key
 //   test<Cull, Arch>(valid, ray data, fetch, key, candidate)
@@ -16,9 +17,11 @@
 
 #include <array>
 #include <concepts>
+#include <cstdint>
 
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/prim_record.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit {
@@ -62,5 +65,21 @@ concept PolygonMethod =
       { M::slot_count } -> std::convertible_to<int>;
       { M::pack(g, head, slots) } -> std::same_as<int>;
     };
+
+// An exact-order method (triangle::Exact, polygon::Exact) carries t~ and a bound on
+// |t~ - t| in Candidate::U, and gives the drivers two scalar hooks over one ray and the
+// primitives' stored data: order_t, the sign of t_a - t_b, exactly, and refine, the final
+// hit's t, u, v and fan.
+template <class M>
+concept ExactOrderMethod =
+    M::exact_order && requires(const typename M::ScalarRay& ray, const simd::PrimRecord& a, float& x,
+                               std::uint32_t& fan) {
+      { M::order_t(ray, a, a) } -> std::same_as<int>;
+      M::refine(ray, a, x, x, x, fan);
+    };
+
+// Whether the drivers order M's hits by the hooks above.
+template <class M>
+inline constexpr bool exact_order = requires { requires M::exact_order; };
 
 }  // namespace polyhit

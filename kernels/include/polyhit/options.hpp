@@ -35,6 +35,13 @@ inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 //   automatic: by primitive count, from measured crossovers (see choose_model).
 enum class Model { automatic, soup, blocks, embree };
 
+// When a polygon's winding number about the ray's line counts as inside. Only
+// PolygonTest::exact reads it; the other polygon tests have a rule of their own (winding
+// and winding_angle: nonzero; crossing: even_odd; halfspace and fan_barycentric take
+// convex polygons, where both agree), and they refuse even_odd where theirs is nonzero.
+// Triangles have winding 0 or +-1, so both rules agree.
+enum class Fill { nonzero, even_odd };
+
 template <class Test>
 struct Options {
   Test test = default_test<Test>;
@@ -42,12 +49,15 @@ struct Options {
   bool cull_backfaces = false;  // when on, only front faces (d . n < 0) are hit
   Layout layout = Layout::automatic;  // for Model::soup
   Model model = Model::automatic;
+  Fill fill = Fill::nonzero;  // polygons: PolygonTest::exact's fill rule (see Fill)
 };
 
 using TriangleOptions = Options<TriangleTest>;
 using PolygonOptions = Options<PolygonTest>;
 
 std::string_view to_string(Model model);
+std::string_view to_string(Fill fill);
+std::optional<Fill> parse_fill(std::string_view name);  // "nonzero", "even_odd"
 std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "blocks", "embree"
 
 // The documented rule behind Model::automatic: soup up to soup_max_prims primitives,

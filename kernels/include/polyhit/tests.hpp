@@ -23,7 +23,8 @@ namespace polyhit {
   X(winding, Winding)                 /* signed crossings in the ray's sheared space, nonzero, watertight */ \
   X(crossing, Crossing)               /* lecture method 2: +x crossings without the dominant axis, even-odd */ \
   X(halfspace, Halfspace)             /* lecture method 3 on every edge; convex polygons only */            \
-  X(fan_barycentric, FanBarycentric)  /* lecture method 4 on the fan from vertex 0; convex polygons only */
+  X(fan_barycentric, FanBarycentric)  /* lecture method 4 on the fan from vertex 0; convex polygons only */ \
+  X(exact, Exact)                     /* real arithmetic's winding number, by PolygonOptions::fill */
 
 #define POLYHIT_TEST_ENUM_VALUE(name, Method) name,
 #define POLYHIT_TEST_LIST_ITEM(name, Method) Test::name,
@@ -58,6 +59,6 @@ constexpr bool needs_convex(PolygonTest test) {
 }
 // True for the tests that report a barycentric combination (u, v, fan); the others
 // say only whether the ray hits, and report u = v = 0.
-constexpr bool reports_barycentrics(PolygonTest test) { return needs_convex(test); }
+constexpr bool reports_barycentrics(PolygonTest test) { return needs_convex(test) || test == PolygonTest::exact; }
 
 }  // namespace polyhit

@@ -37,10 +37,7 @@
 // T~ = N~.A0~ are off by
 //   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
 //   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
-// plus 2^-140 each for underflow. Then t~ = T~ / |den~| (with den's sign) is within
-// 2 (T_err + |t~| den_err) / |den~| + 2^-23 |t~| of t when 2 den_err < |den~|; a 2.02
-// and doubling the last term cover the roundings of the bound and of the comparisons
-// t~ +- err against tnear, tfar and other hits. The edge bound holds without overflow,
+// plus 2^-140 each for underflow; simd/exact_depth.hpp turns them into t~'s bound. The edge bound holds without overflow,
 // which M <= 2^40 and B <= 2^100 ensure (every product stays below 2^121); an infinite
 // or NaN term fails a comparison. A lane outside them, or within its bound of a
 // decision, is decided by exact_lane.
@@ -52,8 +49,11 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 
+#include "polyhit/simd/exact_depth.hpp"
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/prim_record.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
 #include "polyhit/types.hpp"
 
@@ -149,20 +149,12 @@ struct Exact {
       const F n[3] = {prim(nx), prim(ny), prim(nz)};
       const F T = n[0] * a[0][0] + n[1] * a[0][1] + n[2] * a[0][2];
       const F den = n[0] * r.d[0] + n[1] * r.d[1] + n[2] * r.d[2];
-      const F aden = simd::abs(den);
-      const F T_bound = m * prim(t_err) + F(0x1p-140f);
-      const F den_bound = rd.d_max * prim(den_err) + F(0x1p-140f);
-      const F inv = F(1.f) / aden;
-      const F t = simd::xorsign(T, den) * inv;
-      const F at = simd::abs(t);
-      const F err = (T_bound + at * den_bound) * inv * F(2.02f) + at * F(0x1p-21f);
-      const M sure = den_bound * F(2.f) < aden;
-      const M inside = (t - err >= r.tnear) & (t + err <= r.tfar);
-      const M outside = (t + err < r.tnear) | (t - err > r.tfar);
-      unsure = unsure | (accept & !(sure & (inside | outside)));
-      accept = accept & sure & inside;
-      hit.t = t;
-      hit.U = err;
+      const simd::ExactDepth<Arch> z =
+          simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), rd.d_max * prim(den_err) + F(0x1p-140f), r);
+      unsure = unsure | (accept & !(z.sure & (z.inside | z.outside)));
+      accept = accept & z.sure & z.inside;
+      hit.t = z.t;
+      hit.U = z.err;
     }
     if (simd::any(unsure)) decide_lanes<Cull, Arch>(unsure, r, prim, accept, hit);
     hit.V = F(0.f);
@@ -203,11 +195,13 @@ struct Exact {
   }
 
   // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output.
-  static int order_t(const exact_lane::Ray& ray, const float* a, const float* b) {
-    return exact_lane::compare_t(ray, a, b);
+  static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b) {
+    return exact_lane::compare_t(ray, a.head, b.head);
   }
-  static void refine(const exact_lane::Ray& ray, const float* prim, float& t, float& u, float& v) {
-    exact_lane::refine(ray, prim, t, u, v);
+  static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
+                     std::uint32_t& fan) {
+    exact_lane::refine(ray, prim.head, t, u, v);
+    fan = 0;
   }
 };
 

@@ -39,7 +39,17 @@ int compare_t(const Ray& ray, const float* va, const float* vb);
 // float order consistent with exact order: t_a < t_b exactly gives float t_a <= t_b.
 void refine(const Ray& ray, const float* v, float& t, float& u, float& w);
 
-// How often each slow level ran, over every thread since the last reset_fallbacks():
+// For the fan triangles of PolygonTest::exact: +1 or -1 when the line (under the tie rule)
+// crosses the triangle v[0..8], the sign its three edge signs then share; 0 when it
+// misses. `exact` is set when GMP decided.
+int crossing_sign(const Ray& ray, const float* v, bool& exact);
+
+// The barycentrics of v1 and v2 of the line's crossing, correctly rounded (as refine's u
+// and v); true when GMP computed them.
+bool barycentrics(const Ray& ray, const float* v, float& u, float& w);
+
+// How often each slow level ran, over every thread since the last reset_fallbacks(), for
+// both exact tests (triangles and polygons):
 // lanes the float filter left undecided (decide), and of those the ones GMP decided;
 // hit pairs the filter's bounds could not order (order), and of those the ones GMP
 // ordered; final hits whose double refinement was not certain (refine_gmp).

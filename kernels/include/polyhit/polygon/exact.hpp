@@ -1,0 +1,255 @@
+// polyhit/polygon/exact.hpp: PolygonTest::exact, the decisions of real arithmetic.
+//
+// Definition. o, d, tnear, tfar, the vertices and the soup's plane n.(x - c) = 0 (its
+// float n and c) are taken as exact real numbers. The ray hits when the winding number of
+// the polygon's boundary about the ray's line is nonzero (Fill::nonzero, the default) or
+// odd (Fill::even_odd), d.n != 0, and tnear <= t <= tfar for t = n.(c - o) / (n.d), the
+// exact t at the soup's plane. With culling, only d.n < 0 (a front face) is kept.
+//
+// The winding number is that of the boundary projected along d. Edge a -> b is seen
+// through the same signs det(a - o, b - o, d) as the triangle test (triangle/exact.hpp),
+// and points on the boundary are decided by its tie rule, the one translation of the line
+// o -> o + e1 w1 + e2 w2 (0 < e2 << e1 -> 0; w1, w2 the unit vectors of axes k+1, k+2, k
+// the first axis of largest |d_k|). So a polygon and the fan of triangles from its vertex
+// 0 claim the same lines, and a line crossing a closed mesh of polygons at a shared edge
+// or vertex is claimed by exactly one.
+//
+// Output: t correctly rounded; fan, the first fan triangle (v0, v[fan+1], v[fan+2]) the
+// perturbed line crosses, and there u and v, the barycentrics of v[fan+1] and v[fan+2]
+// as the triangle test reports them, correctly rounded. Closest hit: the smallest exact
+// t; equal exact t goes to the lower prim index.
+//
+// How. Rays are bucketed by the dominant axis k of d and its sign s. With A = v - o
+// rounded, each vertex projects along d to
+//   X = A_{k+1} |d_k| - A_k s d_{k+1},   Y = A_{k+2} |d_k| - A_k s d_{k+2},
+// which is |d_k| times its position in the plane x_k = 0 (so the origin is the line).
+// The winding number counts, with Sunday's rule, the edges that cross the half-line
+// Y = 0 < X: upward (Y_a <= 0 < Y_b) when D = X_a Y_b - Y_a X_b > 0, downward when D < 0.
+// Where every Y and every straddling edge's D is certainly nonzero, the line misses the
+// boundary, and the count is the winding number whatever the tie rule or the projection
+// axis (the tie rule's k may differ from the bucket's on ties of |d|). Otherwise the lane
+// goes to exact_lane::decide.
+//
+// The filter's bounds, with M >= every |A~| (first |o|_inf + max |v|, then the largest
+// itself), a = |d_k| = |d|_inf, m = M a + 2^-119 and u = 2^-24:
+//   |A~ - A| <= u |A|; X~ adds three roundings, so |X~ - X| <= (4u + O(u^2)) M 2a <= 2^-21 m,
+//   and |X~| <= 2.01 m (the same for Y);
+//   |D~ - D| <= 2 (2.01 m 2^-21 m + 2.01 m 2^-21 m) + 3u 8.1 m^2 <= 11.1 2^-21 m^2 < 2^-17 m^2,
+// plus 2^-140 for underflow (the 2^-119 in m covers it in X and Y). A lane is certified
+// only where 2^-17 m^2 <= 2^100, so no product overflows. The depth test is
+// simd/exact_depth.hpp's, with T~ = n.(c - o)~ within 4.01u |n|_1 M0 <= 2^-21 |n|_1 M0
+// (M0 = |o|_inf + max |v| bounds |c - o|, c being a mean of the vertices) and den~ = n.d
+// within 3u |n|_1 a <= 2^-22 |n|_1 a, plus 2^-140 each. Before the edges, a lane whose line
+// certainly passes outside a ball about c holding every vertex is a miss.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "polyhit/polygon/exact_lane.hpp"
+#include "polyhit/polygon/geometry.hpp"
+#include "polyhit/simd/exact_depth.hpp"
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/prim_record.hpp"
+
+namespace polyhit::polygon {
+
+template <bool EvenOdd>
+struct ExactRule {
+  // radius: max |v|; n1: |n|_1; ball: r^2 for a ball about c that holds every vertex
+  enum Head { nx, ny, nz, cx, cy, cz, radius, n1, ball, head_count };
+  enum Slot { vx, vy, vz, slot_count };                           // vertex i; slot n repeats vertex 0
+  static constexpr bool buckets_rays_by_axis = true;
+  static constexpr bool groups_prims_by_axis = false;
+  static constexpr bool reports_fan = true;
+  // The drivers order hits with order_t and finish the closest with refine (see above).
+  static constexpr bool exact_order = true;
+  using ScalarRay = exact_lane::Ray;
+
+  static int pack(const Geometry& g, float* head, float* slots) {
+    float r = 0.f;
+    const std::size_t n = g.vertices.size();
+    for (std::size_t i = 0; i <= n; ++i) {
+      const Vec3& v = g.vertices[i % n];
+      slots[i * slot_count + vx] = v.x, slots[i * slot_count + vy] = v.y, slots[i * slot_count + vz] = v.z;
+      r = std::fmax(r, std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))));
+    }
+    const double l1 = std::fabs(double(g.normal[0])) + std::fabs(double(g.normal[1])) + std::fabs(double(g.normal[2]));
+    double r2 = 0;
+    for (const Vec3& v : g.vertices) {
+      const double e[3] = {double(v.x) - g.centre[0], double(v.y) - g.centre[1], double(v.z) - g.centre[2]};
+      r2 = std::fmax(r2, e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    }
+    // rounded up, l1 by its own roundings, r2 also by the cull's (see test)
+    const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2], r,
+                                 static_cast<float>(l1 * (1 + 0x1p-20)), static_cast<float>(r2 * (1 + 0x1p-16))};
+    for (int f = 0; f < head_count; ++f) head[f] = h[f];
+    return 0;
+  }
+
+  template <class Arch>
+  struct RayData {
+    using F = typename simd::lanes<Arch>::F;
+    simd::RayLanes<Arch> ray;
+    int k;          // the bucket's axis
+    F dk, dx, dy;   // |d_k|, s d_{k+1}, s d_{k+2}
+    F o_max;        // |o|_inf
+    F d2;           // |d|^2
+  };
+  template <class Arch>
+  static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int key) {
+    using F = typename simd::lanes<Arch>::F;
+    const int k = key / 2;
+    const auto flip = [&](F x) { return key & 1 ? simd::negate(x) : x; };
+    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    const F o_max = max(simd::abs(ray.o[0]), max(simd::abs(ray.o[1]), simd::abs(ray.o[2])));
+    const F d2 = ray.d[0] * ray.d[0] + ray.d[1] * ray.d[1] + ray.d[2] * ray.d[2];
+    return {ray, k, flip(ray.d[k]), flip(ray.d[(k + 1) % 3]), flip(ray.d[(k + 2) % 3]), o_max, d2};
+  }
+
+  template <bool Cull, class Arch, class Fetch>
+  static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
+                                             const Fetch& prim, int /*prim_axis*/, simd::Candidate<Arch>& hit) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    using I = typename simd::lanes<Arch>::I;
+    const auto& r = rd.ray;
+    const auto min = [](F a, F b) { return simd::select(a < b, a, b); };
+    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    hit.t = F(simd::inf), hit.U = hit.V = F(0.f), hit.den = F(1.f), hit.fan = I(0);
+
+    // depth at the soup's plane
+    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    const F oc[3] = {prim(cx) - r.o[0], prim(cy) - r.o[1], prim(cz) - r.o[2]};
+    const F T = n[0] * oc[0] + n[1] * oc[1] + n[2] * oc[2];
+    const F den = n[0] * r.d[0] + n[1] * r.d[1] + n[2] * r.d[2];
+    F m = rd.o_max + prim(radius);
+    const simd::ExactDepth<Arch> z = simd::exact_depth<Arch>(T, den, prim(n1) * m * F(0x1p-21f) + F(0x1p-140f),
+                                                             prim(n1) * rd.dk * F(0x1p-22f) + F(0x1p-140f), r);
+    M facing = z.sure;
+    if constexpr (Cull) facing = facing & (den < F(0.f));
+    const M culled = Cull ? (z.sure & !(den < F(0.f))) : M(false);
+    M unsure = valid & !culled & !(z.sure & (z.inside | z.outside));
+    M live = valid & facing & z.inside;
+    M accept(false);
+    if (simd::any(live)) {
+      // A line farther from c than the ball's radius misses the polygon (under the tie rule
+      // too). w = (c - o) x d has |w~ - w| <= 14u |c - o| |d|, so |w~|^2 is within
+      // 2^-19 |c - o|^2 |d|^2 of the exact |w|^2 = dist^2 |d|^2; the stored r^2 has 2^-16
+      // to spare for the rest of the roundings. Infinite or NaN terms never cull.
+      const F w[3] = {oc[1] * r.d[2] - oc[2] * r.d[1], oc[2] * r.d[0] - oc[0] * r.d[2], oc[0] * r.d[1] - oc[1] * r.d[0]};
+      const F q = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      const F oo = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2];
+      live = live & !(q - oo * rd.d2 * F(0x1p-18f) > prim(ball) * rd.d2 + F(0x1p-100f));
+    }
+
+    if (simd::any(live)) {
+      // the winding number about the line, and the smallest |Y| and straddling |D| it read
+      const int k = rd.k, kx = (k + 1) % 3, ky = (k + 2) % 3;
+      const auto project = [&](int i, F& X, F& Y) {
+        const F a0 = prim.slot(i, vx + k) - r.o[k];
+        X = (prim.slot(i, vx + kx) - r.o[kx]) * rd.dk - a0 * rd.dx;
+        Y = (prim.slot(i, vx + ky) - r.o[ky]) * rd.dk - a0 * rd.dy;
+      };
+      const F zero(0.f);
+      F X1, Y1;
+      project(0, X1, Y1);
+      F min_y = simd::abs(Y1), min_d(simd::inf);
+      F winding(0.f);
+      M odd(false);
+      for (int i = 0; i < prim.max_count(); ++i) {
+        F X2, Y2;
+        project(i + 1, X2, Y2);
+        const M lv = prim.live(i);
+        min_y = simd::select(lv, min(min_y, simd::abs(Y2)), min_y);
+        const M up = Y2 > zero;
+        const M straddles = lv & simd::mask_xor(Y1 > zero, up);
+        const F D = X1 * Y2 - Y1 * X2;
+        min_d = simd::select(straddles, min(min_d, simd::abs(D)), min_d);
+        const M crosses = straddles & ((up & (D > zero)) | ((!up) & (D < zero)));
+        if constexpr (EvenOdd) odd = simd::mask_xor(odd, crosses);
+        else winding = winding + simd::select(crosses, simd::select(up, F(1.f), F(-1.f)), zero);
+        X1 = X2, Y1 = Y2;
+      }
+      const auto certified = [&] {
+        const F ma = m * rd.dk + F(0x1p-119f);
+        const F bound_d = ma * ma * F(0x1p-17f) + F(0x1p-140f);
+        return (min_y > ma * F(0x1p-21f)) & (min_d > bound_d) & (bound_d <= F(0x1p100f));  // false for inf
+      };
+      M sure = certified();
+      if (simd::any(live & !sure)) {
+        // the largest |A~| itself, which may be far below |o|_inf + max |v|
+        m = zero;
+        for (int i = 0; i < prim.max_count(); ++i) {
+          const M lv = prim.live(i);
+          for (int c = 0; c < 3; ++c) m = simd::select(lv, max(m, simd::abs(prim.slot(i, vx + c) - r.o[c])), m);
+        }
+        sure = certified();
+      }
+      unsure = unsure | (live & !sure);
+      accept = live & sure & (EvenOdd ? odd : (winding != zero));
+      hit.t = z.t;
+      hit.U = z.err;
+    }
+    if (simd::any(unsure)) decide_lanes<Cull, Arch>(unsure, r, prim, accept, hit);
+    return accept;
+  }
+
+  // Lane by lane, for the lanes in `which`: exact_lane::decide.
+  template <bool Cull, class Arch, class Fetch>
+  [[gnu::noinline]] static void decide_lanes(typename simd::lanes<Arch>::M which, const simd::RayLanes<Arch>& r,
+                                             const Fetch& prim, typename simd::lanes<Arch>::M& accept,
+                                             simd::Candidate<Arch>& hit) {
+    constexpr std::size_t W = simd::lanes<Arch>::width;
+    bool lane[W], out[W];
+    simd::store_mask_lanes<Arch>(lane, which);
+    simd::store_mask_lanes<Arch>(out, accept);
+    simd::LaneArray<Arch> ray[8], plane[6];
+    for (int k = 0; k < 3; ++k) ray[k] = simd::LaneArray<Arch>(r.o[k]), ray[3 + k] = simd::LaneArray<Arch>(r.d[k]);
+    ray[6] = simd::LaneArray<Arch>(r.tnear), ray[7] = simd::LaneArray<Arch>(r.tfar);
+    for (int f = 0; f < 6; ++f) plane[f] = simd::LaneArray<Arch>(prim(nx + f));
+    const int slots = prim.max_count() + 1;
+    std::vector<simd::LaneArray<Arch>> v(static_cast<std::size_t>(slots) * slot_count);
+    for (int i = 0; i < slots; ++i)
+      for (int c = 0; c < slot_count; ++c) v[std::size_t(i) * slot_count + c] = simd::LaneArray<Arch>(prim.slot(i, c));
+    // each lane's vertex count: the edges live in it
+    int count[W] = {};
+    for (int i = 0; i < prim.max_count(); ++i) {
+      bool live[W];
+      simd::store_mask_lanes<Arch>(live, prim.live(i));
+      for (std::size_t j = 0; j < W; ++j) count[j] += live[j];
+    }
+    simd::LaneArray<Arch> t(hit.t), err(hit.U);
+    std::vector<float> verts(v.size());
+    for (std::size_t j = 0; j < W; ++j) {
+      if (!lane[j]) continue;
+      for (std::size_t f = 0; f < v.size(); ++f) verts[f] = v[f][j];
+      const float nc[6] = {plane[0][j], plane[1][j], plane[2][j], plane[3][j], plane[4][j], plane[5][j]};
+      const exact_lane::Ray ray_j{{ray[0][j], ray[1][j], ray[2][j]}, {ray[3][j], ray[4][j], ray[5][j]}, ray[6][j], ray[7][j]};
+      const exact_lane::Decision d = exact_lane::decide(ray_j, {nc, nc + 3, verts.data(), count[j]}, Cull, EvenOdd);
+      out[j] = d.hit, t[j] = d.t, err[j] = d.t_err;
+    }
+    accept = simd::load_mask_lanes<Arch>(out);
+    hit.t = t.get();
+    hit.U = err.get();
+  }
+
+  static exact_lane::Poly poly(const simd::PrimRecord& p) { return {p.head + nx, p.head + cx, p.slots, p.count}; }
+
+  // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output.
+  static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b) {
+    return exact_lane::compare_t(ray, poly(a), poly(b));
+  }
+  static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
+                     std::uint32_t& fan) {
+    exact_lane::refine(ray, poly(prim), t, u, v, fan);
+  }
+};
+
+// The registry's method (nonzero); the drivers run ExactRule<true> for Fill::even_odd.
+struct Exact : ExactRule<false> {
+  using EvenOdd = ExactRule<true>;
+};
+
+}  // namespace polyhit::polygon

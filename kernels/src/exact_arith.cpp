@@ -1,0 +1,88 @@
+// The shared scalar arithmetic of the exact tests (exact_arith.hpp).
+#include "exact_arith.hpp"
+
+#include <limits>
+
+namespace polyhit::exact_arith {
+
+float round_to_float(const mpz_class& num, const mpz_class& den) {
+  mpq_class x(num, den);
+  x.canonicalize();
+  const float f = static_cast<float>(x.get_d());
+  float best = f;
+  mpq_class best_gap = abs(x - mpq_class(f));
+  for (const float g : {next_float(f, false), next_float(f, true)}) {
+    if (std::isinf(g)) continue;
+    const mpq_class gap = abs(x - mpq_class(g));
+    const int c = cmp(gap, best_gap);
+    if (c < 0 || (c == 0 && (std::bit_cast<std::uint32_t>(g) & 1u) == 0)) best = g, best_gap = gap;
+  }
+  return best;
+}
+
+bool round_certified(double x, double err, float& out) {
+  const float f = static_cast<float>(x);
+  if (std::isinf(f)) return false;
+  // (next to +-max_float is +-inf: that midpoint is past any finite x, as wanted)
+  const double below = (double(f) + double(next_float(f, false))) / 2;
+  const double above = (double(f) + double(next_float(f, true))) / 2;
+  out = f;
+  if (f == 0) {
+    // zero's sign is the value's: certain only away from 0, and +0 for an exact 0
+    if (err == 0 && x == 0) return out = 0.f, true;
+    if (!(x - err > 0 || x + err < 0)) return false;
+  }
+  return x - err > below && x + err < above;
+}
+
+bool certified_quotient(double num, double num_err, double den, double den_err, float& out) {
+  // |num/den - exact| <= (num_err + |q| den_err) / |den| / (1 - den_err/|den|) + eps |q|
+  const double aden = std::fabs(den);
+  if (!(2 * den_err < aden)) return false;
+  const double q = num / den;
+  return round_certified(q, 2 * (num_err + std::fabs(q) * den_err) / aden + 2 * eps * std::fabs(q), out);
+}
+
+Depth depth_in_double(const Ray& r, double T, double T_err, double den, double den_err, int sd) {
+  if (!(2 * den_err < std::fabs(den))) return {false, false, 0, 0};
+  // T - tnear den and tfar den - T, each within the sum of its parts' bounds and its own
+  // two roundings
+  const double near = T - double(r.tnear) * den, far = double(r.tfar) * den - T;
+  const double near_err =
+      T_err + std::fabs(double(r.tnear)) * den_err + 3 * eps * (std::fabs(T) + std::fabs(double(r.tnear) * den));
+  const double far_err =
+      T_err + std::fabs(double(r.tfar)) * den_err + 3 * eps * (std::fabs(T) + std::fabs(double(r.tfar) * den));
+  if (std::fabs(near) <= near_err || std::fabs(far) <= far_err) return {false, false, 0, 0};
+  if (near * sd < 0 || far * sd < 0) return {true, false, 0, 0};
+  // |T/den - t| <= (T_err + |t| den_err) / |den| / (1 - den_err/|den|), and den_err < |den|/2
+  const double t = T / den;
+  const double err = 2 * (T_err + std::fabs(t) * den_err) / std::fabs(den) + 2 * eps * std::fabs(t);
+  const float tf = static_cast<float>(t);
+  return {true, true, tf, static_cast<float>(err + std::fabs(double(tf) - t)) * (1 + 0x1p-20f) + 0x1p-149f};
+}
+
+Depth depth_exactly(const Ray& r, const mpz_class& T, const mpz_class& den) {
+  // tnear <= T / den <= tfar, with den's sign folded in, and tnear, tfar as integers
+  // times 2^-149 (every float is one)
+  const int sd = sign(den);
+  const auto scaled = [](float x) { return mpz_class(std::ldexp(double(x), 149)); };
+  const mpz_class T149 = T << 149;
+  const mpz_class lo = T149 - scaled(r.tnear) * den, hi = scaled(r.tfar) * den - T149;
+  if (sd == 0 || sign(lo) * sd < 0 || sign(hi) * sd < 0) return {true, false, 0, 0};
+  const float t = round_to_float(T, den);
+  return {true, true, t, std::fabs(t) * 0x1p-22f + 0x1p-149f};
+}
+
+int compare_in_double(double Ta, double Ta_err, double dena, double dena_err, double Tb, double Tb_err, double denb,
+                      double denb_err, bool& sure) {
+  // T_a den_b - T_b den_a in double, within the sum of its parts' bounds (first order, and
+  // their product terms) and its own three roundings
+  const double x = Ta * denb - Tb * dena;
+  const double err = Ta_err * std::fabs(denb) + std::fabs(Ta) * denb_err + Ta_err * denb_err +
+                     Tb_err * std::fabs(dena) + std::fabs(Tb) * dena_err + Tb_err * dena_err +
+                     3 * eps * (std::fabs(Ta * denb) + std::fabs(Tb * dena));
+  sure = std::fabs(dena) > dena_err && std::fabs(denb) > denb_err && std::fabs(x) > err * (1 + 8 * eps);
+  return sure ? sign(x) * sign(dena) * sign(denb) : 0;
+}
+
+}  // namespace polyhit::exact_arith

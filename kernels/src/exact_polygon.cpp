@@ -1,0 +1,215 @@
+// The scalar half of PolygonTest::exact (polyhit/polygon/exact_lane.hpp). The depth
+// is the soup's plane, T = n.(c - o) and den = n.d, in double with certified bounds, then
+// GMP. The winding number is the sum over the fan triangles (v0, v[f+1], v[f+2]) of the
+// triangle test's crossing signs under the tie rule (the diagonals' signs cancel, so the
+// sum is the winding number of the boundary about the perturbed line).
+#include "polyhit/polygon/exact_lane.hpp"
+
+#include "exact_arith.hpp"
+
+namespace polyhit::polygon::exact_lane {
+
+namespace {
+
+using namespace exact_arith;
+
+// T = n.(c - o), den = n.d, over the number type R.
+template <class R>
+struct Plane {
+  R T = 0, den = 0;
+  template <class Convert>
+  Plane(const Ray& r, const Poly& p, Convert&& to) {
+    for (int k = 0; k < 3; ++k) {
+      T += to(p.normal[k]) * (to(p.centre[k]) - to(r.o[k]));
+      den += to(p.normal[k]) * to(r.d[k]);
+    }
+  }
+};
+Plane<mpz_class> exact_plane(const Ray& r, const Poly& p) {
+  return Plane<mpz_class>(r, p, Fixed(r, {{p.normal, 3}, {p.centre, 3}}));
+}
+
+// The double plane's bounds: den's products of floats are exact and its two sums round
+// (2 eps of the sum of |terms|); T's differences, products and two sums round (4 eps), and
+// |c - o| is at most its rounding times 1 + eps. 3 and 5 cover the roundings of the bounds.
+struct PlaneBounds {
+  double T_err = 0, den_err = 0;
+  PlaneBounds(const Ray& r, const Poly& p) {
+    for (int k = 0; k < 3; ++k) {
+      T_err += std::fabs(double(p.normal[k])) * std::fabs(double(p.centre[k]) - r.o[k]);
+      den_err += std::fabs(double(p.normal[k]) * r.d[k]);
+    }
+    T_err *= 5 * eps, den_err *= 3 * eps;
+  }
+};
+
+bool finite_plane(const Poly& p) {
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(p.normal[k]) || !std::isfinite(p.centre[k])) return false;
+  return true;
+}
+
+// The fan triangles' crossing signs. First from the vertices projected along d in double:
+// with k the largest axis of d and A = v - o,
+//   X = A_{k+1} d_k - A_k d_{k+1},  Y = A_{k+2} d_k - A_k d_{k+2},
+// D(a, b) = X_a Y_b - Y_a X_b is d_k det(a - o, b - o, d), so the signs of a fan triangle's
+// three D agree exactly when the line crosses it. Each X and Y is within 4 eps of its two
+// products' magnitudes (a rounded difference, two products, a subtraction), and D within
+// its first-order terms and three roundings; where a D is not certainly nonzero, the
+// triangle test's crossing_sign decides (GMP and the tie rule).
+class FanSigns {
+ public:
+  FanSigns(const Ray& r, const Poly& p) : r_(r), p_(p) {
+    int k = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::fabs(r.d[c]) > std::fabs(r.d[k])) k = c;
+    const int kx = (k + 1) % 3, ky = (k + 2) % 3;
+    projected_ = p.count <= max_projected;
+    if (!projected_) return;
+    const double dk = r.d[k], dx = r.d[kx], dy = r.d[ky];
+    d_sign_ = dk < 0 ? -1 : 1;
+    for (int i = 0; i < p.count; ++i) {
+      const float* v = p.vertices + 3 * i;
+      const double a0 = double(v[k]) - r.o[k], ax = double(v[kx]) - r.o[kx], ay = double(v[ky]) - r.o[ky];
+      Point& q = q_[i];
+      q.x = ax * dk - a0 * dx, q.y = ay * dk - a0 * dy;
+      q.ex = 4 * eps * (std::fabs(ax * dk) + std::fabs(a0 * dx));
+      q.ey = 4 * eps * (std::fabs(ay * dk) + std::fabs(a0 * dy));
+    }
+  }
+
+  // Fan triangle f's crossing sign (+1, -1, or 0 when the line misses it); `exact` is set
+  // when GMP decided.
+  int operator()(int f, bool& exact) const {
+    if (projected_) {
+      const int s1 = det(0, f + 1).sign(), s2 = det(f + 1, f + 2).sign(), s3 = det(f + 2, 0).sign();
+      // (the sign of det(a - o, b - o, d) is D's times d_k's, as crossing_sign reports it)
+      if (s1 && s2 && s3) return s1 == s2 && s2 == s3 ? s1 * d_sign_ : 0;
+      if ((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0)) return 0;  // two certain signs differ
+    }
+    float tri[9];
+    triangle(f, tri);
+    return triangle::exact_lane::crossing_sign(r_, tri, exact);
+  }
+
+  // The barycentrics u, v of v[f+1], v[f+2] where the line crosses fan triangle f,
+  // correctly rounded: D(f+2, 0) / S and D(0, f+1) / S, S the sum of the three D (of one
+  // sign, so no cancellation), where double certifies them; else the triangle test's.
+  // True when GMP computed them.
+  bool barycentrics(int f, float& u, float& v) const {
+    if (projected_) {
+      const Det a = det(0, f + 1), b = det(f + 1, f + 2), c = det(f + 2, 0);
+      const double S = a.D + b.D + c.D, S_err = a.err + b.err + c.err + 2 * eps * (std::fabs(a.D) + std::fabs(b.D) + std::fabs(c.D));
+      if (certified_quotient(c.D, c.err, S, S_err, u) & certified_quotient(a.D, a.err, S, S_err, v)) return false;
+    }
+    float tri[9];
+    triangle(f, tri);
+    return triangle::exact_lane::barycentrics(r_, tri, u, v);
+  }
+
+  // Fan triangle f: (v0, v[f+1], v[f+2]).
+  void triangle(int f, float (&tri)[9]) const {
+    for (int k = 0; k < 3; ++k) {
+      tri[k] = p_.vertices[k];
+      tri[3 + k] = p_.vertices[3 * (f + 1) + k];
+      tri[6 + k] = p_.vertices[3 * (f + 2) + k];
+    }
+  }
+
+ private:
+  static constexpr int max_projected = 64;  // larger polygons take crossing_sign throughout
+  struct Point {
+    double x, y, ex, ey;
+  };
+  // D(a, b) and a bound on its error
+  struct Det {
+    double D, err;
+    int sign() const { return std::fabs(D) > err ? exact_arith::sign(D) : 0; }
+  };
+  Det det(int a, int b) const {
+    const Point &p = q_[a], &q = q_[b];
+    const double err = (std::fabs(p.x) + p.ex) * q.ey + std::fabs(q.y) * p.ex + (std::fabs(p.y) + p.ey) * q.ex +
+                       std::fabs(q.x) * p.ey + 3 * eps * (std::fabs(p.x * q.y) + std::fabs(p.y * q.x));
+    return {p.x * q.y - p.y * q.x, err * (1 + 8 * eps)};
+  }
+
+  const Ray& r_;
+  const Poly& p_;
+  bool projected_;
+  int d_sign_ = 1;
+  Point q_[max_projected];
+};
+
+// The winding number about the perturbed line (up to its sign, which no fill rule reads).
+int winding(const Ray& r, const Poly& p, bool& exact) {
+  const FanSigns fan(r, p);
+  int w = 0;
+  for (int f = 0; f + 2 < p.count; ++f) w += fan(f, exact);
+  return w;
+}
+
+}  // namespace
+
+Decision decide(const Ray& r, const Poly& p, bool cull, bool even_odd) {
+  count(counters.decide);
+  if (!finite_plane(p)) return {false, 0, 0};
+  bool exact = false;
+  const Plane<double> pl(r, p, to_double);
+  const PlaneBounds b(r, p);
+  Depth depth{};
+  if (std::fabs(pl.den) > b.den_err) {
+    const int sd = sign(pl.den);
+    if (cull && sd > 0) return {false, 0, 0};  // a back face
+    depth = depth_in_double(r, pl.T, b.T_err, pl.den, b.den_err, sd);
+  }
+  if (!depth.sure) {
+    exact = true;
+    const Plane<mpz_class> x = exact_plane(r, p);
+    if (sign(x.den) == 0 || (cull && sign(x.den) > 0)) {
+      count(counters.decide_gmp);
+      return {false, 0, 0};
+    }
+    depth = depth_exactly(r, x.T, x.den);
+  }
+  bool inside = false;
+  if (depth.hit) {
+    const int w = winding(r, p, exact);
+    inside = even_odd ? (w % 2) != 0 : w != 0;
+  }
+  if (exact) count(counters.decide_gmp);
+  return {inside, inside ? depth.t : 0.f, inside ? depth.t_err : 0.f};
+}
+
+int compare_t(const Ray& r, const Poly& a, const Poly& b) {
+  count(counters.order);
+  const Plane<double> pa(r, a, to_double), pb(r, b, to_double);
+  const PlaneBounds ea(r, a), eb(r, b);
+  bool sure;
+  const int order = compare_in_double(pa.T, ea.T_err, pa.den, ea.den_err, pb.T, eb.T_err, pb.den, eb.den_err, sure);
+  if (sure) return order;
+  count(counters.order_gmp);
+  const Plane<mpz_class> A = exact_plane(r, a), B = exact_plane(r, b);
+  return sign(A.T * B.den - B.T * A.den) * sign(A.den) * sign(B.den);
+}
+
+void refine(const Ray& r, const Poly& p, float& t, float& u, float& v, std::uint32_t& fan) {
+  const Plane<double> pl(r, p, to_double);
+  const PlaneBounds b(r, p);
+  bool exact = false;
+  if (!certified_quotient(pl.T, b.T_err, pl.den, b.den_err, t)) {
+    exact = true;
+    const Plane<mpz_class> x = exact_plane(r, p);
+    t = round_to_float(x.T, x.den);
+  }
+  u = v = 0, fan = 0;
+  const FanSigns signs(r, p);
+  for (int f = 0; f + 2 < p.count; ++f) {
+    if (signs(f, exact) == 0) continue;
+    exact |= signs.barycentrics(f, u, v);
+    fan = static_cast<std::uint32_t>(f);
+    break;
+  }
+  if (exact) count(counters.refine_gmp);
+}
+
+}  // namespace polyhit::polygon::exact_lane

@@ -31,7 +31,7 @@ import ratios  # noqa: E402
 
 ADVERSARIAL = ("edge", "vertex", "grazing", "far")
 TRI_TESTS = ("barycentric", "halfspace", "moller_trumbore", "watertight", "exact")
-POLY_TESTS = ("winding_angle", "winding", "crossing", "halfspace", "fan_barycentric")
+POLY_TESTS = ("winding_angle", "winding", "crossing", "halfspace", "fan_barycentric", "exact")
 ISA_MARKERS = {"scalar": "o", "sse4_2": "s", "avx2": "^", "avx512": "D"}
 COLOURS = {t: c for t, c in zip(TRI_TESTS + POLY_TESTS[:3] + ("fan_barycentric",),
                                 ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:cyan",

@@ -87,6 +87,39 @@ def roofline(rows, markdown):
     table(header, lines, markdown)
 
 
+def exact_ratios(rows, markdown):
+    """The exact tests against their float references in the same run (issue targets:
+    triangles >= 0.75x moller_trumbore, polygons >= 0.66x crossing on octagons), tests/s,
+    each at its fastest ISA and layout."""
+    best = defaultdict(float)
+    for name, b in rows.items():
+        p = name.split("/")
+        if p[-1].startswith("threads:") and p[-1] != "threads:1":
+            continue
+        if p[-1].startswith("threads:"):
+            p = p[:-1]
+        r = b.get("tests_per_s")
+        if r is None:
+            continue
+        if p[0] == "tri" and len(p) >= 7:
+            key = ("tri", p[1], p[4], p[5], p[6])
+        elif p[0] == "poly" and len(p) >= 5:
+            key = ("poly", p[1], p[3], "incoherent", p[4])
+        else:
+            continue
+        best[key] = max(best[key], r)
+    lines = []
+    for kind, ref in (("tri", "moller_trumbore"), ("poly", "crossing")):
+        for key in sorted(k for k in best if k[0] == kind and k[1] == "exact"):
+            theirs = best.get((kind, ref) + key[2:], 0.0)
+            if theirs:
+                lines.append([f"{kind} {key[2]} {key[3]} {key[4]}", f"{best[key] / 1e6:.0f}M",
+                              f"{theirs / 1e6:.0f}M", f"{best[key] / theirs:.2f}x {ref}"])
+    if lines:
+        print("\n## exact against its float reference (tests/s, fastest ISA and layout each)")
+        table(["case", "exact", "reference", "ratio"], lines, markdown)
+
+
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     markdown = "--markdown" in sys.argv
@@ -136,13 +169,14 @@ def main():
     for wl in ("hit-heavy", "miss-heavy"):
         cross = None
         for k in ("1", "4", "16", "64", "256"):
-            ours = max(best[(t, wl, "coherent", f"K:{k}")][0] for t in tests)
+            ours = max((best[(t, wl, "coherent", f"K:{k}")][0] for t in tests), default=0.0)
             theirs = embree[(wl, "coherent", f"K:{k}")][0]
             if theirs > ours:
                 cross = k
                 break
         print(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
     roofline(rows, markdown)
+    exact_ratios(rows, markdown)
 
 
 if __name__ == "__main__":

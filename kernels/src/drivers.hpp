@@ -284,9 +284,22 @@ template <class Method, class Arch>
 [[gnu::noinline]] void finish_exact(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch>& best) {
   auto s = best.spill();
   const SpilledRays<Method, Arch> ray(rays);
-  for (std::size_t j = 0; j < lanes<Arch>::width; ++j) {
-    if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
-    else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j], s.fan[j]);
+  constexpr std::size_t W = lanes<Arch>::width;
+  if constexpr (requires { Method::template refine_lanes<Arch>; }) {
+    // the method refines the packet's hits at once (fan stays as the test set it)
+    typename Method::ScalarRay r[W];
+    const float* heads[W];
+    for (std::size_t j = 0; j < W; ++j) {
+      r[j] = ray[j];
+      heads[j] = s.prim[j] < 0 ? nullptr : P.record(std::size_t(s.prim[j])).head;
+      if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+    }
+    Method::template refine_lanes<Arch>(W, r, heads, s.t, s.U, s.V);
+  } else {
+    for (std::size_t j = 0; j < W; ++j) {
+      if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+      else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j], s.fan[j]);
+    }
   }
   best.t = simd::load_lanes<Arch>(s.t);
   best.fan = simd::load_int_lanes<Arch>(s.fan);

@@ -35,12 +35,10 @@ bool round_certified(double x, double err, float& out) {
   return x - err > below && x + err < above;
 }
 
-bool certified_quotient(double num, double num_err, double den, double den_err, float& out) {
-  // |num/den - exact| <= (num_err + |q| den_err) / |den| / (1 - den_err/|den|) + eps |q|
-  const double aden = std::fabs(den);
-  if (!(2 * den_err < aden)) return false;
-  const double q = num / den;
-  return round_certified(q, 2 * (num_err + std::fabs(q) * den_err) / aden + 2 * eps * std::fabs(q), out);
+bool certified_quotient(double num, double num_err, const Divisor& den, float& out) {
+  if (!den.ok) return false;
+  const double q = num * den.inv;
+  return round_certified(q, 2.01 * (num_err * std::fabs(den.inv) + std::fabs(q) * den.rel) + 3 * eps * std::fabs(q), out);
 }
 
 Depth depth_in_double(const Ray& r, double T, double T_err, double den, double den_err, int sd) {

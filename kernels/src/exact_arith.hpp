@@ -88,9 +88,20 @@ float round_to_float(const mpz_class& num, const mpz_class& den);
 // has the value's sign otherwise (as the exact rounding gives), so its sign must be certain.
 bool round_certified(double x, double err, float& out);
 
-// The correctly rounded num / den where the double quotient of num~ (within num_err) and
-// den~ (within den_err) certifies it (see round_certified), else false.
-bool certified_quotient(double num, double num_err, double den, double den_err, float& out);
+// A denominator den~ within den_err of the exact one, as the quotients below divide by it:
+// one reciprocal for all of them. `ok` when 2 den_err < |den~|.
+struct Divisor {
+  double inv, rel;  // 1 / den~ (rounded), den_err / |den~|
+  bool ok;
+  Divisor(double den, double den_err)
+      : inv(1 / den), rel(den_err * std::fabs(1 / den)), ok(2 * den_err < std::fabs(den)) {}
+};
+
+// The correctly rounded num / den where the double quotient num~ * inv (num~ within
+// num_err) certifies it (see round_certified), else false. |num~/den~ - exact| is at most
+// 2 (num_err + |q| den_err) / |den~| when den_err < |den~| / 2, and the product by the
+// rounded reciprocal adds 2 eps |q|; 2.01 and 3 eps cover the rest.
+bool certified_quotient(double num, double num_err, const Divisor& den, float& out);
 
 // The depth test, for a line that meets the primitive, with t = T / den and den's sign sd
 // known: in double, from T~ and den~ within T_err and den_err (undecided: `sure` false), and

@@ -100,7 +100,8 @@ class FanSigns {
     if (projected_) {
       const Det a = det(0, f + 1), b = det(f + 1, f + 2), c = det(f + 2, 0);
       const double S = a.D + b.D + c.D, S_err = a.err + b.err + c.err + 2 * eps * (std::fabs(a.D) + std::fabs(b.D) + std::fabs(c.D));
-      if (certified_quotient(c.D, c.err, S, S_err, u) & certified_quotient(a.D, a.err, S, S_err, v)) return false;
+      const Divisor by(S, S_err);
+      if (certified_quotient(c.D, c.err, by, u) & certified_quotient(a.D, a.err, by, v)) return false;
     }
     float tri[9];
     triangle(f, tri);
@@ -196,7 +197,7 @@ void refine(const Ray& r, const Poly& p, float& t, float& u, float& v, std::uint
   const Plane<double> pl(r, p, to_double);
   const PlaneBounds b(r, p);
   bool exact = false;
-  if (!certified_quotient(pl.T, b.T_err, pl.den, b.den_err, t)) {
+  if (!certified_quotient(pl.T, b.T_err, Divisor(pl.den, b.den_err), t)) {
     exact = true;
     const Plane<mpz_class> x = exact_plane(r, p);
     t = round_to_float(x.T, x.den);

@@ -161,19 +161,22 @@ int compare_t(const Ray& r, const float* va, const float* vb) {
 bool barycentrics(const Ray& r, const float* v, float& u, float& w) {
   const Frame<double> f(r, v, to_double);
   const Bounds b(f);
-  if (certified_quotient(f.s[2], b.s_err[2], f.den, b.den_err, u) &
-      certified_quotient(f.s[0], b.s_err[0], f.den, b.den_err, w))
+  const Divisor by(f.den, b.den_err);
+  if (certified_quotient(f.s[2], b.s_err[2], by, u) & certified_quotient(f.s[0], b.s_err[0], by, w))
     return false;
   const Frame<mpz_class> x(r, v, Fixed(r, {{v, 9}}));
   u = round_to_float(x.s[2], x.den), w = round_to_float(x.s[0], x.den);
   return true;
 }
 
+bool round_certified(double x, double err, float& out) { return exact_arith::round_certified(x, err, out); }
+
 void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
   const Frame<double> f(r, v, to_double);
   const Bounds b(f);
-  if (certified_quotient(f.T, b.T_err, f.den, b.den_err, t) & certified_quotient(f.s[2], b.s_err[2], f.den, b.den_err, u) &
-      certified_quotient(f.s[0], b.s_err[0], f.den, b.den_err, w))
+  const Divisor by(f.den, b.den_err);
+  if (certified_quotient(f.T, b.T_err, by, t) & certified_quotient(f.s[2], b.s_err[2], by, u) &
+      certified_quotient(f.s[0], b.s_err[0], by, w))
     return;
   count(counters.refine_gmp);
   const Frame<mpz_class> x(r, v, Fixed(r, {{v, 9}}));

@@ -55,6 +55,7 @@
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/prim_record.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
+#include "polyhit/triangle/exact_refine.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
@@ -202,6 +203,12 @@ struct Exact {
                      std::uint32_t& fan) {
     exact_lane::refine(ray, prim.head, t, u, v);
     fan = 0;
+  }
+  // A packet's final hits at once (lanes with a null head have none; fan stays 0).
+  template <class Arch>
+  static void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const* heads, float* t, float* u,
+                           float* v) {
+    triangle::refine_lanes<Arch>(n, rays, heads, t, u, v);
   }
 };
 

@@ -48,6 +48,10 @@ int crossing_sign(const Ray& ray, const float* v, bool& exact);
 // and v); true when GMP computed them.
 bool barycentrics(const Ray& ray, const float* v, float& u, float& w);
 
+// x~ rounded to float, when that is certainly x's correct rounding: |x~ - x| <= err, and
+// no midpoint between two floats lies within err of x~ (exact_refine.hpp's certificate).
+bool round_certified(double x, double err, float& out);
+
 // How often each slow level ran, over every thread since the last reset_fallbacks(), for
 // both exact tests (triangles and polygons):
 // lanes the float filter left undecided (decide), and of those the ones GMP decided;

@@ -1,0 +1,80 @@
+// polyhit/triangle/exact_refine.hpp: exact_lane::refine's double level for a packet of
+// final hits at once, in SIMD doubles (xsimd::batch<double, Arch>). The formulas are
+// refine's, in its order of operations, so each lane gets the same doubles and the same
+// certificate; a lane without one goes to exact_lane::refine itself (GMP). Every lane ends
+// with the correctly rounded t, u, v, which is unique: the same bits on every ISA.
+#pragma once
+
+#include <cstddef>
+#include <type_traits>
+
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/triangle/exact_lane.hpp"
+
+namespace polyhit::triangle {
+
+// Lanes i < n with heads[i] non-null: the triangle heads[i][0..8] hit by rays[i].
+template <class Arch>
+void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const* heads, float* t, float* u, float* v) {
+  if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (heads[i]) exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
+  } else {
+    using D = xsimd::batch<double, Arch>;
+    constexpr std::size_t L = D::size;
+    constexpr double eps = 0x1p-53, det_bound = (7 + 56 * eps) * eps;
+    const auto det3 = [](const D (&x)[3], const D (&y)[3], const D (&z)[3]) {
+      return x[0] * (y[1] * z[2] - y[2] * z[1]) + x[1] * (y[2] * z[0] - y[0] * z[2]) + x[2] * (y[0] * z[1] - y[1] * z[0]);
+    };
+    const auto permanent3 = [](const D (&x)[3], const D (&y)[3], const D (&z)[3]) {
+      using xsimd::abs;
+      return abs(x[0]) * (abs(y[1] * z[2]) + abs(y[2] * z[1])) + abs(x[1]) * (abs(y[2] * z[0]) + abs(y[0] * z[2])) +
+             abs(x[2]) * (abs(y[0] * z[1]) + abs(y[1] * z[0]));
+    };
+    for (std::size_t b = 0; b < n; b += L) {
+      // lane j: o (0..2), d (3..5), v0, v1, v2 (6..14); zeros where there is no hit
+      alignas(64) double in[15][L] = {};
+      for (std::size_t j = 0; j < L && b + j < n; ++j) {
+        const std::size_t i = b + j;
+        if (!heads[i]) continue;
+        for (int k = 0; k < 3; ++k) in[k][j] = rays[i].o[k], in[3 + k][j] = rays[i].d[k];
+        for (int f = 0; f < 9; ++f) in[6 + f][j] = heads[i][f];
+      }
+      D o[3], d[3], a[3][3], e1[3], e2[3];
+      for (int k = 0; k < 3; ++k) {
+        o[k] = D::load_aligned(in[k]), d[k] = D::load_aligned(in[3 + k]);
+        const D v0 = D::load_aligned(in[6 + k]), v1 = D::load_aligned(in[9 + k]), v2 = D::load_aligned(in[12 + k]);
+        a[0][k] = v0 - o[k], a[1][k] = v1 - o[k], a[2][k] = v2 - o[k];
+        e1[k] = v1 - v0, e2[k] = v2 - v0;
+      }
+      // refine's Frame (s[0], s[2], T, den) and Bounds
+      const D s0 = det3(a[0], a[1], d), s2 = det3(a[2], a[0], d), T = det3(e1, e2, a[0]), den = det3(e1, e2, d);
+      const D s0_err = D(det_bound) * permanent3(a[0], a[1], d), s2_err = D(det_bound) * permanent3(a[2], a[0], d);
+      const D T_err = D(det_bound) * permanent3(e1, e2, a[0]), den_err = D(det_bound) * permanent3(e1, e2, d);
+      // exact_arith's Divisor and certified_quotient
+      const D inv = D(1.0) / den, ainv = xsimd::abs(inv);
+      const D rel = den_err * ainv;
+      const auto ok = D(2.0) * den_err < xsimd::abs(den);
+      const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
+        const D x = num * inv;
+        const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
+        x.store_aligned(q), e.store_aligned(err);
+      };
+      alignas(64) double qt[L], et[L], qu[L], eu[L], qv[L], ev[L];
+      quotient(T, T_err, qt, et), quotient(s2, s2_err, qu, eu), quotient(s0, s0_err, qv, ev);
+      alignas(64) double okd[L];
+      xsimd::select(ok, D(1.0), D(0.0)).store_aligned(okd);
+      for (std::size_t j = 0; j < L && b + j < n; ++j) {
+        const std::size_t i = b + j;
+        if (!heads[i]) continue;
+        if (okd[j] != 0 && exact_lane::round_certified(qt[j], et[j], t[i]) &
+                               exact_lane::round_certified(qu[j], eu[j], u[i]) &
+                               exact_lane::round_certified(qv[j], ev[j], v[i]))
+          continue;
+        exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
+      }
+    }
+  }
+}
+
+}  // namespace polyhit::triangle

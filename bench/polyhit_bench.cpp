@@ -94,7 +94,7 @@ struct Hits {
   Aligned<float> t{batch}, u{batch}, v{batch};
   Aligned<std::uint32_t> prim{batch};
   Aligned<std::uint8_t> any_hit{batch};
-  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), nullptr, batch}; }
+  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), batch}; }
   std::span<std::uint8_t> any() { return {any_hit.data(), batch}; }
   double hit_rate() const {
     std::size_t n = 0;
@@ -195,7 +195,7 @@ void register_leaf_calls() {
           for (auto _ : s) {
             const RayView one{all.org_x + ray, all.org_y + ray, all.org_z + ray, all.dir_x + ray, all.dir_y + ray,
                               all.dir_z + ray, all.tnear + ray, all.tfar + ray, 1};
-            intersect(*soup, PrimRange{16 * leaf, 16}, one, HitView{&th, &uh, &vh, &ph, nullptr, 1}, o);
+            intersect(*soup, PrimRange{16 * leaf, 16}, one, HitView{&th, &uh, &vh, &ph, 1}, o);
             benchmark::DoNotOptimize(ph);
             ++calls, leaf = (leaf + 1) % 16;
             if (leaf == 0) ray = (ray + 1) % batch, th = inf_f, ph = no_hit;

@@ -39,6 +39,16 @@ target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> embree gm
 # Bit-identical results on every ISA: no contraction of a*b+c into an FMA anywhere.
 target_compile_options(polyhit_kernels PRIVATE -ffp-contract=off -Wall -Wextra)
 
+# polyhit::kernel_bodies: for code that includes the kernel-body headers itself
+# (polyhit/triangle/*.hpp, polygon/*.hpp, simd/*.hpp): xsimd, and the same rule of no
+# contraction, without which a compiler with FMA in reach (clang by default, GCC's GNU
+# dialects with -mfma) fuses a*b+c and the bits differ from the library's.
+add_library(polyhit_kernel_bodies INTERFACE)
+add_library(polyhit::kernel_bodies ALIAS polyhit_kernel_bodies)
+set_target_properties(polyhit_kernel_bodies PROPERTIES EXPORT_NAME kernel_bodies)
+target_link_libraries(polyhit_kernel_bodies INTERFACE polyhit_kernels xsimd)
+target_compile_options(polyhit_kernel_bodies INTERFACE -ffp-contract=off)
+
 # One translation unit per (ISA, kind), each compiled with that ISA's flags only.
 set(POLYHIT_ISAS scalar sse4_2 avx2 avx512)
 set(arch_scalar "polyhit::simd::scalar_arch")

@@ -41,7 +41,7 @@ Result compose(const Soup& soup, const scenes::RaySet& rays, Test test, std::siz
       const RayView one{all.org_x + i, all.org_y + i, all.org_z + i, all.dir_x + i, all.dir_y + i,
                         all.dir_z + i, all.tnear + i, all.tfar + i, 1};
       const HitView h = r.hits.view();
-      intersect(soup, leaf, one, HitView{h.t + i, h.u + i, h.v + i, h.prim + i, h.fan + i, 1}, o);
+      intersect(soup, leaf, one, HitView{h.t + i, h.u + i, h.v + i, h.prim + i, 1, h.fan + i}, o);
       occluded(soup, leaf, one, std::span<std::uint8_t>(r.any.data() + i, 1), o);
     }
   }

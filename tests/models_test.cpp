@@ -72,6 +72,39 @@ TEST(Models, NestedSpheresFarFromTheOriginMatchTheSoup) {
   for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
 }
 
+TEST(Models, ASceneBeyondEmbreesCoordinateRangeMatchesTheSoup) {
+  // Embree drops a primitive whose bounds reach past 1.844e18 (its FLT_LARGE): a sphere at
+  // the origin beside one triangle out at 10^24 must still be hit in the embree model
+  // (libFuzzer found it: tests/libfuzzer/corpus/winding_soup_vs_embree_model.bin)
+  scenes::Mesh m = scenes::sphere(2, {0.f, 0.f, 0.f}, 1.f);
+  scenes::Mesh far;
+  far.positions = {{1e24f, 0, 0}, {1e24f, 1, 0}, {1e24f, 0, 1}};
+  far.add_face({0, 1, 2});
+  m.append(far);
+  const TriangleSoup soup(m.positions, m.indices);
+  const scenes::RaySet rays = workload(scenes::sphere(2, {0.f, 0.f, 0.f}, 1.f), scaled(5000), 9);
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+  // and the original reproducer's point, through point-in-mesh (allow_open)
+  const std::vector<Vec3> pos = {{0x1.40404p-63f, 0x1.629c4p-31f, 0x1.0bep-138f},
+                                 {0x1.404ep-63f, 0x1.40404p-63f, 0x1.40404p-63f},
+                                 {0x1.40404p-63f, 0x1.40404p-63f, 0x1.c6406cp+76f},
+                                 {0x1.dcd2bep+81f, 0, 0},
+                                 {0x1.018p-127f, 0x1.21a29ep-63f, 0x1.40404p-19f},
+                                 {0x1.c64p-134f, 0, 0x1.4ep-63f}};
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 3, 4, 5};
+  const TriangleSoup fuzzed(pos, idx);
+  const float p = 0x1.40404p-63f;
+  std::int32_t w[3];
+  for (int k = 0; k < 3; ++k) {
+    InsideOptions<TriangleTest> o;
+    o.allow_open = true, o.model = std::array{Model::soup, Model::blocks, Model::embree}[k];
+    winding_numbers(fuzzed, {&p, &p, &p, 1}, {&w[k], nullptr, 1}, o);
+  }
+  EXPECT_EQ(w[0], -1);  // the line leaves through triangle 0's front face ahead of p
+  EXPECT_EQ(w[1], w[0]);
+  EXPECT_EQ(w[2], w[0]);
+}
+
 TEST(Models, OverlappingRandomTrianglesMatchTheSoup) {
   scenes::Rng rng(3);
   const scenes::Mesh m = scenes::random_triangles(700, rng);

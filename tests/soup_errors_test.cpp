@@ -30,7 +30,7 @@ TEST(SoupErrors, MoreThan2To32RaysInOneCallAreRefused) {
   const std::size_t n = std::size_t(1) << 32;
   const RayView rays{&f, &f, &f, &f, &f, &f, &f, &f, n};
   try {
-    intersect(soup, rays, HitView{&f, &f, &f, &p, nullptr, n});
+    intersect(soup, rays, HitView{&f, &f, &f, &p, n});
     ADD_FAILURE() << "2^32 rays were accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("at most 2^32 - 1"), std::string::npos) << e.what();

@@ -6,7 +6,9 @@
 #include <limits>
 #include <utility>
 
-#include "drivers.hpp"
+#include "exact_ordering.hpp"
+#include "prim_fetch.hpp"
+#include "ray_plumbing.hpp"
 
 namespace polyhit::detail {
 

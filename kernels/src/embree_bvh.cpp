@@ -83,7 +83,10 @@ struct EmbreeBvh {
   RTCScene scene = nullptr;
   std::size_t bytes = 0;
   double lo[3], hi[3];  // the scene's box, padded as Embree's boxes are
+  bool covers = false;  // the BVH holds every block (see build_bvh)
 };
+
+bool bvh_covers(const EmbreeBvh& bvh) { return bvh.covers; }
 
 void BvhDeleter::operator()(EmbreeBvh* bvh) const {
   if (bvh->scene) {
@@ -103,6 +106,13 @@ std::unique_ptr<EmbreeBvh, BvhDeleter> build_bvh(const Blocks& blocks, float ext
       bvh->lo[a] = std::min(bvh->lo[a], double(blocks.box[a][b]) - pad),
       bvh->hi[a] = std::max(bvh->hi[a], double(blocks.box[3 + a][b]) + pad);
   }
+  // Embree takes coordinates below its FLT_LARGE (1.844e18) as valid and silently drops a
+  // primitive whose bounds reach past it; such a scene gets no BVH (bvh_covers), and the
+  // model traces it through the blocks' box list instead
+  for (int a = 0; a < 3; ++a)
+    if (!(std::fabs(bvh->lo[a]) < embree_coordinate_limit && std::fabs(bvh->hi[a]) < embree_coordinate_limit))
+      return bvh;
+  bvh->covers = true;
   // Embree calls the bounds function during the commit only
   BoundsData bounds{&blocks, pad};
   Device& d = device();

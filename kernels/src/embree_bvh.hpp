@@ -22,6 +22,12 @@ std::unique_ptr<EmbreeBvh, BvhDeleter> build_bvh(const Blocks& blocks, float ext
 // groups than Morton runs, so that a ray enters fewer blocks.
 std::vector<std::vector<std::size_t>> sah_leaves(const std::vector<Bounds>& bounds);
 
+// Whether the BVH holds every block: false for an empty scene, and for one whose padded
+// box reaches past embree_coordinate_limit, beyond which Embree drops primitives as
+// invalid (its FLT_LARGE, 1.844e18); Model::embree then traces the blocks' box list.
+inline constexpr double embree_coordinate_limit = 0x1p60;
+bool bvh_covers(const EmbreeBvh& bvh);
+
 // The bytes Embree allocated for this BVH, as its memory monitor reported them.
 std::size_t bvh_bytes(const EmbreeBvh& bvh);
 

@@ -11,7 +11,7 @@ template <class Soup, class Options>
 Hit intersect_one(const Soup& soup, const Ray& r, const Options& options) {
   const RayView rays{&r.org.x, &r.org.y, &r.org.z, &r.dir.x, &r.dir.y, &r.dir.z, &r.tnear, &r.tfar, 1};
   Hit h;
-  intersect(soup, rays, HitView{&h.t, &h.u, &h.v, &h.prim, &h.fan, 1}, options);
+  intersect(soup, rays, HitView{&h.t, &h.u, &h.v, &h.prim, 1, &h.fan}, options);
   return h;
 }
 
@@ -39,7 +39,7 @@ void intersect_many(const Soup& soup, std::span<const Ray> rays, std::span<Hit> 
       in[6][i] = r.tnear, in[7][i] = r.tfar;
     }
     intersect(soup, RayView{in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], n},
-              HitView{t, u, v, prim, fan, n}, options);
+              HitView{t, u, v, prim, n, fan}, options);
     for (std::size_t i = 0; i < n; ++i) hits[begin + i] = Hit{t[i], u[i], v[i], prim[i], fan[i]};
   }
 }

@@ -31,6 +31,7 @@
 
 #include "block_tracer.hpp"
 #include "hit_collector.hpp"
+#include "ray_packets.hpp"
 #include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
 #include "embree_bvh.hpp"
@@ -199,10 +200,12 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
   using Method = typename Tracer::Method;
   const RayView& r = job.rays;
   const float origin_limit = bvh_origin_limit * job.extent;
+  const bool covers = bvh_covers(*job.bvh);
   for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
     EmbreeLeaf<Tracer> leaf{job, i, key, depth_margin<Method>(r, i, job.extent), std::nullopt};
-    if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit) {
-      trace_box_list<Arch>(job, i, leaf.get());  // beyond what the BVH's pad covers (embree_bvh.hpp)
+    if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit || !covers) {
+      // beyond what the BVH's pad covers, or a scene too big for Embree (embree_bvh.hpp)
+      trace_box_list<Arch>(job, i, leaf.get());
     } else {
       const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
       const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
@@ -217,7 +220,7 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
 }
 
 // One tracer through the job's model. The soup's ray packets are the closest/any-hit
-// loop of drivers.hpp; a HitCollector always runs the soup in primitive lanes.
+// loop of ray_packets.hpp; a HitCollector always runs the soup in primitive lanes.
 template <class Arch, class Tracer>
 void run_model(const Job& job) {
   switch (job.model) {

@@ -44,7 +44,7 @@ void demo() {
   const scenes::RaySet rays = demo_rays();
   std::vector<float> t(rays.size()), u(rays.size()), v(rays.size());
   std::vector<std::uint32_t> prim(rays.size()), fan(rays.size());
-  const HitView hits{t.data(), u.data(), v.data(), prim.data(), fan.data(), rays.size()};
+  const HitView hits{t.data(), u.data(), v.data(), prim.data(), rays.size(), fan.data()};
   std::printf("polyhit %s demo: a unit cube, %zu rays, ISA %s\n", version, rays.size(),
               std::string(to_string(best_isa())).c_str());
   const auto print = [&](std::string_view kind, std::string_view name) {

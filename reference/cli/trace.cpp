@@ -67,7 +67,7 @@ void run(const Soup& soup, const scenes::RaySet& rays, Test test, const TraceArg
   } else {
     std::vector<float> t(rays.size()), u(rays.size()), v(rays.size());
     std::vector<std::uint32_t> prim(rays.size());
-    intersect(soup, rays.view(), HitView{t.data(), u.data(), v.data(), prim.data(), nullptr, rays.size()}, o);
+    intersect(soup, rays.view(), HitView{t.data(), u.data(), v.data(), prim.data(), rays.size()}, o);
     write_closest(file.stream(), t, u, v, prim);
   }
   file.commit();

@@ -41,7 +41,7 @@ struct Results {
   std::vector<float> t, u, v;
   std::vector<std::uint32_t> prim;
   explicit Results(std::size_t n = 0) : t(n), u(n), v(n), prim(n) {}
-  HitView view(std::size_t b, std::size_t e) { return {t.data() + b, u.data() + b, v.data() + b, prim.data() + b, nullptr, e - b}; }
+  HitView view(std::size_t b, std::size_t e) { return {t.data() + b, u.data() + b, v.data() + b, prim.data() + b, e - b}; }
   bool hit(std::size_t i) const { return prim[i] != no_hit; }
   // bit-for-bit equal results for ray i
   bool same(const Results& o, std::size_t i) const;

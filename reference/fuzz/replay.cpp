@@ -123,7 +123,7 @@ int replay(const Args& a) {
     for (Isa isa : supported_isas()) {
       float t, u, v;
       std::uint32_t prim, fan = 0;
-      const HitView h{&t, &u, &v, &prim, &fan, 1};
+      const HitView h{&t, &u, &v, &prim, 1, &fan};
       if (polygons) {
         PolygonOptions o;
         o.test = *parse_test<PolygonTest>(e.test), o.isa = isa;
@@ -141,7 +141,7 @@ int replay(const Args& a) {
       const embree::Scene s(e.mesh, polygons ? embree::Shape::polygons : embree::Shape::triangles, m);
       float t, u, v;
       std::uint32_t prim;
-      s.intersect(rays.view(), {&t, &u, &v, &prim, nullptr, 1}, embree::Api::one);
+      s.intersect(rays.view(), {&t, &u, &v, &prim, 1}, embree::Api::one);
       std::cout << "   embree " << embree::to_string(m) << ": "
                 << (prim == no_hit ? std::string("miss") : "prim " + std::to_string(e.ids[prim])) << std::hexfloat
                 << ", t " << t << std::defaultfloat << "\n";

@@ -30,7 +30,7 @@ struct Out {
   std::vector<float> t, u, v;
   std::vector<std::uint32_t> prim, fan;
   explicit Out(std::size_t n) : t(n), u(n), v(n), prim(n), fan(n) {}
-  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), fan.data(), t.size()}; }
+  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), t.size(), fan.data()}; }
 };
 
 void same(const Out& a, const Out& b) {
@@ -95,9 +95,9 @@ void every_isa(const Soup& soup, const RayView& rays, Test test) {
 }
 
 // Point-in-mesh on whatever the bytes make (allow_open: they are rarely closed), with
-// the rays' origins as points: no crash, and the same windings on the scalar path and the
-// best ISA. (Across models they differ on some extreme inputs: the reproducer is
-// tests/libfuzzer/known/winding_soup_vs_embree_model.bin, open in the notes.)
+// the rays' origins as points: no crash, and the same windings on the scalar path, the
+// best ISA and every scene model. (corpus/winding_soup_vs_embree_model.bin once found
+// the embree model dropping a triangle out at 10^24: Embree's coordinate limit.)
 template <class Soup, class Test>
 void point_in_mesh(const Soup& soup, const RayView& rays, Test test) {
   std::vector<float> x, y, z;
@@ -112,6 +112,11 @@ void point_in_mesh(const Soup& soup, const RayView& rays, Test test) {
   o.isa = Isa::best;
   winding_numbers(soup, p, {w.data(), nullptr, w.size()}, o);
   check(w == ref, "winding numbers differ between the scalar path and the best ISA");
+  for (Model model : {Model::blocks, Model::embree}) {
+    o.model = model;
+    winding_numbers(soup, p, {w.data(), nullptr, w.size()}, o);
+    check(w == ref, "winding numbers differ between scene models");
+  }
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ struct Hits {
   std::vector<float> t, u, v;
   std::vector<std::uint32_t> prim, fan;
   explicit Hits(std::size_t n) : t(n, -1.f), u(n, -1.f), v(n, -1.f), prim(n, 12345), fan(n, 12345) {}
-  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), fan.data(), t.size()}; }
+  HitView view() { return {t.data(), u.data(), v.data(), prim.data(), t.size(), fan.data()}; }
   bool hit(std::size_t i) const { return prim[i] != no_hit; }
 };
 

@@ -52,8 +52,8 @@ struct HitView {
   float* u;
   float* v;
   std::uint32_t* prim;
-  std::uint32_t* fan = nullptr;
   std::size_t count;
+  std::uint32_t* fan = nullptr;  // optional, so last
 };
 
 // Thrown for bad input: what() names the offending item, and item() says which it is, so
@@ -102,7 +102,7 @@ inline HitView hit_view(std::span<float> t, std::span<float> u, std::span<float>
   };
   check("u", u.size()), check("v", v.size()), check("prim", prim.size());
   if (!fan.empty()) check("fan", fan.size());
-  return {t.data(), u.data(), v.data(), prim.data(), fan.empty() ? nullptr : fan.data(), n};
+  return {t.data(), u.data(), v.data(), prim.data(), n, fan.empty() ? nullptr : fan.data()};
 }
 
 }  // namespace polyhit

@@ -221,13 +221,19 @@ struct ExactRule {
       for (std::size_t j = 0; j < W; ++j) count[j] += live[j];
     }
     simd::LaneArray<Arch> t(hit.t), err(hit.U);
-    std::vector<float> verts(v.size());
+    // one lane's vertices: a buffer of this function's own (a std::vector<float> here
+    // would be a template instance that names no ISA: tests/isa_symbols.cmake)
+    struct Buffer {
+      float* p;
+      explicit Buffer(std::size_t n) : p(new float[n]) {}
+      ~Buffer() { delete[] p; }
+    } verts(v.size());
     for (std::size_t j = 0; j < W; ++j) {
       if (!lane[j]) continue;
-      for (std::size_t f = 0; f < v.size(); ++f) verts[f] = v[f][j];
+      for (std::size_t f = 0; f < v.size(); ++f) verts.p[f] = v[f][j];
       const float nc[6] = {plane[0][j], plane[1][j], plane[2][j], plane[3][j], plane[4][j], plane[5][j]};
       const exact_lane::Ray ray_j{{ray[0][j], ray[1][j], ray[2][j]}, {ray[3][j], ray[4][j], ray[5][j]}, ray[6][j], ray[7][j]};
-      const exact_lane::Decision d = exact_lane::decide(ray_j, {nc, nc + 3, verts.data(), count[j]}, Cull, EvenOdd);
+      const exact_lane::Decision d = exact_lane::decide(ray_j, {nc, nc + 3, verts.p, count[j]}, Cull, EvenOdd);
       out[j] = d.hit, t[j] = d.t, err[j] = d.t_err;
     }
     accept = simd::load_mask_lanes<Arch>(out);

@@ -1,5 +1,5 @@
 // polyhit/polygon/winding.hpp: the winding number as a signed crossing count, with no
-// trigonometry, computed in the ray's sheared space (as triangle/watertight.hpp).
+// trigonometry, computed in the ray's sheared space (simd/sheared_space.hpp).
 //
 // Each vertex is translated by -o and sheared so that the ray is the +z axis; the
 // query point is the 2D origin. An edge p1 -> p2 straddles the +x half-line when
@@ -17,7 +17,7 @@
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/exact_edge.hpp"
 #include "polyhit/polygon/plane_step.hpp"
-#include "polyhit/triangle/watertight.hpp"
+#include "polyhit/simd/sheared_space.hpp"
 
 namespace polyhit::polygon {
 
@@ -40,10 +40,10 @@ struct Winding {
   }
 
   template <class Arch>
-  using RayData = triangle::Watertight::RayData<Arch>;
+  using RayData = simd::ShearedSpace<Arch>;
   template <class Arch>
   static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int key) {
-    return triangle::Watertight::prepare<Arch>(ray, key);
+    return simd::ShearedSpace<Arch>::make(ray, key);
   }
 
   template <bool Cull, class Arch, class Fetch>
@@ -78,10 +78,8 @@ struct Winding {
   template <class Arch, class Fetch>
   static void sheared(const RayData<Arch>& rd, const Fetch& prim, int i, typename simd::lanes<Arch>::F& x,
                       typename simd::lanes<Arch>::F& y) {
-    using F = typename simd::lanes<Arch>::F;
-    const F az = prim.slot(i, vx + rd.kz) - rd.ray.o[rd.kz];
-    x = (prim.slot(i, vx + rd.kx) - rd.ray.o[rd.kx]) - rd.sx * az;
-    y = (prim.slot(i, vx + rd.ky) - rd.ray.o[rd.ky]) - rd.sy * az;
+    typename simd::lanes<Arch>::F z;
+    rd.vertex([&](int k) { return prim.slot(i, vx + k); }, x, y, z);
   }
 
   // Lane by lane, for straddling edges whose float e is 0: the exact sign decides,

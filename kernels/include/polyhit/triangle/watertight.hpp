@@ -1,10 +1,9 @@
 // polyhit/triangle/watertight.hpp: Woop, Benthin & Wald (2013), "Watertight Ray/Triangle
 // Intersection", JCGT 2(1), with an exact tie rule for points on edges and vertices.
 //
-// The ray is mapped to the +z axis of a sheared space: translate by -o, permute the axes
-// so that z is the dominant axis of d (swapping x and y when d_z < 0 keeps the winding),
-// then shear x and y by -d_x/d_z and -d_y/d_z. Every vertex is transformed on its own,
-// so a vertex shared by two triangles lands on the same float point for both, and the
+// The ray is mapped to the +z axis of a sheared space (simd/sheared_space.hpp). Every
+// vertex is transformed on its own, so a vertex shared by two triangles lands on the same
+// float point for both, and the
 // 2D edge functions U, V, W of a shared edge are exact negatives of each other. With
 // exact signs (simd/exact_edge.hpp) the inside decision is that of the exact
 // arithmetic on those points: no cracks between triangles and no double hits.
@@ -18,6 +17,7 @@
 #include "polyhit/simd/exact_edge.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/ray_axis.hpp"
+#include "polyhit/simd/sheared_space.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
@@ -36,29 +36,12 @@ struct Watertight {
   }
 
   template <class Arch>
-  struct RayData {
-    using F = typename simd::lanes<Arch>::F;
-    simd::RayLanes<Arch> ray;
-    int kx, ky, kz;
-    F sx, sy, sz;  // shear constants
-  };
+  using RayData = simd::ShearedSpace<Arch>;
 
   // key: simd::ray_axis_key of the packet's rays
   template <class Arch>
   static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int key) {
-    using F = typename simd::lanes<Arch>::F;
-    RayData<Arch> rd{ray, 0, 0, key / 2, F(0.f), F(0.f), F(0.f)};
-    rd.kx = (rd.kz + 1) % 3;
-    rd.ky = (rd.kx + 1) % 3;
-    if (key % 2) {  // d[kz] < 0: swap x and y to keep the winding
-      const int k = rd.kx;
-      rd.kx = rd.ky;
-      rd.ky = k;
-    }
-    rd.sx = ray.d[rd.kx] / ray.d[rd.kz];
-    rd.sy = ray.d[rd.ky] / ray.d[rd.kz];
-    rd.sz = F(1.f) / ray.d[rd.kz];
-    return rd;
+    return simd::ShearedSpace<Arch>::make(ray, key);
   }
 
   template <bool Cull, class Arch, class Fetch>
@@ -68,14 +51,10 @@ struct Watertight {
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
 
-    // calculate vertices relative to the ray origin, in the permuted axes
-    const F Akx = prim(ax + rd.kx) - r.o[rd.kx], Aky = prim(ax + rd.ky) - r.o[rd.ky], Akz = prim(ax + rd.kz) - r.o[rd.kz];
-    const F Bkx = prim(bx + rd.kx) - r.o[rd.kx], Bky = prim(bx + rd.ky) - r.o[rd.ky], Bkz = prim(bx + rd.kz) - r.o[rd.kz];
-    const F Ckx = prim(cx + rd.kx) - r.o[rd.kx], Cky = prim(cx + rd.ky) - r.o[rd.ky], Ckz = prim(cx + rd.kz) - r.o[rd.kz];
-
-    // perform shear transformation of the vertices
-    F x[3] = {Akx - rd.sx * Akz, Bkx - rd.sx * Bkz, Ckx - rd.sx * Ckz};
-    F y[3] = {Aky - rd.sy * Akz, Bky - rd.sy * Bkz, Cky - rd.sy * Ckz};
+    // the vertices in the ray's sheared space, and their unscaled z relative to o
+    F x[3], y[3], z[3];
+    for (int i = 0; i < 3; ++i) rd.vertex([&](int k) { return prim(ax + 3 * i + k); }, x[i], y[i], z[i]);
+    const F &Akz = z[0], &Bkz = z[1], &Ckz = z[2];
 
     // calculate scaled barycentric coordinates: U for edge B->C, V for C->A, W for A->B
     F U = x[2] * y[1] - y[2] * x[1];

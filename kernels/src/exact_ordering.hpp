@@ -1,0 +1,138 @@
+// exact_ordering.hpp (internal): the drivers' side of the exact-order methods
+// (polyhit/method.hpp's ExactOrderMethod): ordering two hits exactly, and the final hit's
+// t, u, v and fan. Included only by the per-ISA translation units.
+#pragma once
+
+#include <optional>
+
+#include "polyhit/method.hpp"
+#include "prepared.hpp"
+#include "ray_plumbing.hpp"
+
+namespace polyhit::detail {
+
+using simd::lanes;
+
+// ---- exact ordering: methods with exact_order (triangle::Exact) ----
+// Their candidates carry t~ and a bound on |t~ - t| (in U). Two hits are ordered by the
+// bounds where those are apart, else exactly by Method::order_t; the closest one's t, u
+// and v come from Method::refine.
+// (polyhit::exact_order, in polyhit/method.hpp)
+
+// (templates whose arguments do not name the ISA have internal linkage: see simd/lanes.hpp)
+namespace {
+// Ray i of the job as the exact hooks take it (tnear and tfar clamped, as in the lanes).
+template <class Method>
+typename Method::ScalarRay scalar_ray(const RayView& r, std::size_t i) {
+  return {{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]}, clamp_tnear(r.tnear[i]),
+          clamp_tfar(r.tfar[i])};
+}
+}  // namespace
+
+// Rays in lanes, spilled for the hooks.
+template <class Method, class Arch>
+struct SpilledRays {
+  simd::LaneArray<Arch> v[8];
+  explicit SpilledRays(const simd::RayLanes<Arch>& r) {
+    for (int k = 0; k < 3; ++k) v[k] = simd::LaneArray<Arch>(r.o[k]), v[3 + k] = simd::LaneArray<Arch>(r.d[k]);
+    v[6] = simd::LaneArray<Arch>(r.tnear), v[7] = simd::LaneArray<Arch>(r.tfar);
+  }
+  typename Method::ScalarRay operator[](std::size_t j) const {
+    return {{v[0][j], v[1][j], v[2][j]}, {v[3][j], v[4][j], v[5][j]}, v[6][j], v[7][j]};
+  }
+};
+
+namespace {
+// The exact order: whether hit (t_p, bound U_p) on primitive p beats (t_q, U_q) on q, the
+// smaller exact t, ties to the lower prim. The bounds decide where they are apart; else
+// Method::order_t.
+template <class Method>
+bool exact_beats(const typename Method::ScalarRay& ray, const Prepared& P, std::int32_t p, float tp, float Up,
+                 std::int32_t q, float tq, float Uq) {
+  if (tp + Up < tq - Uq) return true;
+  if (tp - Up > tq + Uq) return false;
+  if (const int order = Method::order_t(ray, P.record(std::size_t(p)), P.record(std::size_t(q)))) return order < 0;
+  return p < q;
+}
+
+// A hit's t, u, v and fan, from Method::refine.
+template <class Method>
+void finish_lane(const Prepared& P, const typename Method::ScalarRay& ray, std::int32_t prim, float& t, float& u,
+                 float& v, std::int32_t& fan) {
+  std::uint32_t f = 0;
+  Method::refine(ray, P.record(std::size_t(prim)), t, u, v, f);
+  fan = static_cast<std::int32_t>(f);
+}
+}  // namespace
+
+// The lanes where candidate (c, pid) beats best (exact_beats). ray_of(j) is lane j's ray.
+template <class Method, class Arch, class RayOf>
+typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Candidate<Arch>& c,
+                                     typename lanes<Arch>::I pid, const Best<Arch>& best, const Prepared& P,
+                                     RayOf&& ray_of) {
+  using M = typename lanes<Arch>::M;
+  // best.t = inf, best.U = 0 where there is no hit yet
+  const M sure = hit & (c.t + c.U < best.t - best.U);
+  const M unsure = hit & !sure & !(c.t - c.U > best.t + best.U);
+  if (simd::none(unsure)) return sure;
+  constexpr std::size_t W = lanes<Arch>::width;
+  bool lane[W], out[W];
+  alignas(64) std::int32_t p[W];
+  simd::store_mask_lanes<Arch>(lane, unsure);
+  simd::store_mask_lanes<Arch>(out, sure);
+  simd::store_int_lanes<Arch>(p, pid);
+  const simd::LaneArray<Arch> t(c.t), U(c.U);
+  const auto s = best.spill();
+  for (std::size_t j = 0; j < W; ++j)
+    if (lane[j]) out[j] = s.prim[j] < 0 || exact_beats<Method>(ray_of(j), P, p[j], t[j], U[j], s.prim[j], s.t[j], s.U[j]);
+  return simd::load_mask_lanes<Arch>(out);
+}
+
+
+namespace {
+template <class Method>
+void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uint32_t prim, std::uint32_t fan) {
+  const HitView& h = job.hits;
+  if (job.keep_closer) {
+    bool closer = beats_written(h, i, t, prim);
+    // correctly rounded t keeps exact order but for equal floats: those are ordered exactly
+    // (when the written hit is one of this soup's primitives)
+    if constexpr (exact_order<Method>)
+      if (t == h.t[i] && h.prim[i] < job.prims->prims)
+        closer = exact_beats<Method>(scalar_ray<Method>(job.rays, i), *job.prims, std::int32_t(prim), t, 0.f,
+                                     std::int32_t(h.prim[i]), h.t[i], 0.f);
+    if (!closer) return;
+  }
+  write_hit(h, i, t, u, v, prim, fan);
+}
+}  // namespace
+
+// The exact t, u, v and fan of each lane's closest hit (u = v = 0 on a miss, as for the others).
+template <class Method, class Arch>
+[[gnu::noinline]] void finish_exact(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch>& best) {
+  auto s = best.spill();
+  const SpilledRays<Method, Arch> ray(rays);
+  constexpr std::size_t W = lanes<Arch>::width;
+  if constexpr (requires { Method::template refine_lanes<Arch>; }) {
+    // the method refines the packet's hits at once (fan stays as the test set it)
+    typename Method::ScalarRay r[W];
+    const float* heads[W];
+    for (std::size_t j = 0; j < W; ++j) {
+      r[j] = ray[j];
+      heads[j] = s.prim[j] < 0 ? nullptr : P.record(std::size_t(s.prim[j])).head;
+      if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+    }
+    Method::template refine_lanes<Arch>(W, r, heads, s.t, s.U, s.V);
+  } else {
+    for (std::size_t j = 0; j < W; ++j) {
+      if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+      else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j], s.fan[j]);
+    }
+  }
+  best.t = simd::load_lanes<Arch>(s.t);
+  best.fan = simd::load_int_lanes<Arch>(s.fan);
+  best.U = simd::load_lanes<Arch>(s.U);
+  best.V = simd::load_lanes<Arch>(s.V);
+}
+
+}  // namespace polyhit::detail

@@ -113,7 +113,7 @@ template <class Method, class Arch>
   auto s = best.spill();
   const SpilledRays<Method, Arch> ray(rays);
   constexpr std::size_t W = lanes<Arch>::width;
-  if constexpr (requires { Method::template refine_lanes<Arch>; }) {
+  if constexpr (requires { &Method::template refine_lanes<Arch>; }) {
     // the method refines the packet's hits at once (fan stays as the test set it)
     typename Method::ScalarRay r[W];
     const float* heads[W];

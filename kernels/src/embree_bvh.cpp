@@ -144,6 +144,17 @@ std::size_t bvh_bytes(const EmbreeBvh& bvh) { return bvh.bytes; }
 std::vector<std::vector<std::size_t>> sah_leaves(const std::vector<Bounds>& bounds) {
   std::vector<std::vector<std::size_t>> leaves;
   if (bounds.empty()) return leaves;
+  // Embree's builder asserts on bounds past its valid range (FLT_LARGE, as in build_bvh):
+  // such a scene gets leaves of 16 in index order, and no BVH (bvh_covers is false)
+  for (const Bounds& b : bounds)
+    for (int a = 0; a < 3; ++a)
+      if (!(std::fabs(b.lo[a]) < embree_coordinate_limit && std::fabs(b.hi[a]) < embree_coordinate_limit)) {
+        for (std::size_t p = 0; p < bounds.size(); ++p) {
+          if (p % 16 == 0) leaves.emplace_back();
+          leaves.back().push_back(p);
+        }
+        return leaves;
+      }
   Device& d = device();
   std::lock_guard lock(d.build_mutex);
   std::vector<RTCBuildPrimitive> prims(bounds.size());

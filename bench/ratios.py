@@ -37,11 +37,15 @@ def rate(rows, name, counter="rays_per_s"):
     return b[counter] if b and counter in b else None
 
 
-def parse(name):
-    parts = name.split("/")
-    if parts[-1].startswith("threads:"):
-        parts = parts[:-1] + [parts[-1]]
-    return parts
+def one_thread(rows):
+    """(name's parts, row) for each one-thread case, without its threads:1 suffix."""
+    for name, b in rows.items():
+        p = name.split("/")
+        if p[-1].startswith("threads:"):
+            if p[-1] != "threads:1":
+                continue
+            p = p[:-1]
+        yield p, b
 
 
 def table(header, lines, markdown):
@@ -67,11 +71,10 @@ def roofline(rows, markdown):
     cases = [(wl, k) for wl in ("hit-heavy", "miss-heavy") for k in ("16", "256")]
     plain = {c: rate(rows, f"roofline/plain_mt/avx512/{c[0]}/coherent/K:{c[1]}", "tests_per_s") for c in cases}
     best = defaultdict(float)
-    for name, b in rows.items():
-        p = parse(name)
-        if p[0] != "tri" or (p[-1].startswith("threads:") and p[-1] != "threads:1"):
+    for p, b in one_thread(rows):
+        if p[0] != "tri":
             continue
-        if p[5] == "coherent" and p[6].startswith("K:") and "tests_per_s" in b:
+        if len(p) >= 7 and p[5] == "coherent" and p[6].startswith("K:") and "tests_per_s" in b:
             key = (p[1], p[4], p[6][2:])
             best[key] = max(best[key], b["tests_per_s"])
     print("\n## tests/s against the plain FMA Moller-Trumbore loop (coherent rays; its G tests/s in the header)")
@@ -92,12 +95,7 @@ def exact_ratios(rows, markdown):
     triangles >= 0.75x moller_trumbore, polygons >= 0.66x crossing on octagons), tests/s,
     each at its fastest ISA and layout."""
     best = defaultdict(float)
-    for name, b in rows.items():
-        p = name.split("/")
-        if p[-1].startswith("threads:") and p[-1] != "threads:1":
-            continue
-        if p[-1].startswith("threads:"):
-            p = p[:-1]
+    for p, b in one_thread(rows):
         r = b.get("tests_per_s")
         if r is None:
             continue
@@ -127,12 +125,7 @@ def main():
     # best polyhit and best embree per (test, workload, coherence, K), by rays/s
     best = defaultdict(lambda: (0.0, ""))
     embree = defaultdict(lambda: (0.0, ""))
-    for name, b in rows.items():
-        p = name.split("/")
-        if p[-1].startswith("threads:") and p[-1] != "threads:1":
-            continue
-        if p[-1].startswith("threads:"):
-            p = p[:-1]
+    for p, b in one_thread(rows):
         r = b.get("rays_per_s")
         if r is None:
             continue

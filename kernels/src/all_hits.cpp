@@ -24,11 +24,11 @@ bool before(const HitRecord& a, const HitRecord& b) {
 // over the soup's prepared data.
 struct ExactOrder {
   const detail::Prepared* prims = nullptr;  // null for the other tests
-  int (*order)(const triangle::exact_lane::Ray&, const simd::PrimRecord&, const simd::PrimRecord&) = nullptr;
+  int (*order)(const simd::ScalarRay&, const simd::PrimRecord&, const simd::PrimRecord&) = nullptr;
 
   int operator()(const RayView& r, std::size_t i, std::uint32_t a, std::uint32_t b) const {
     // order_t reads the line only (o and d), so tnear and tfar need no clamping here
-    const triangle::exact_lane::Ray ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
+    const simd::ScalarRay ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
                                         r.tnear[i], r.tfar[i]};
     return order(ray, prims->record(a), prims->record(b));
   }

@@ -74,7 +74,7 @@ struct TracerBase {
   // A hit on primitive prim, as the caller gets it: exact_order methods refine t, u, v and
   // fan; the others divide U and V by den.
   void finish(std::int32_t prim, float& t, float U, float V, float den, float& u, float& v, std::int32_t& fan) const {
-    if constexpr (exact_order<Method>) finish_lane<Method>(P, scalar_ray<Method>(rays, ray), prim, t, u, v, fan);
+    if constexpr (exact_order<Method>) finish_lane<Method>(P, scalar_ray(rays, ray), prim, t, u, v, fan);
     else u = U / den, v = V / den;
   }
 };
@@ -107,7 +107,7 @@ struct BlockTracer : TracerBase<Method_, Arch> {
         M closer;
         if constexpr (exact_order<Method>) {
           closer = exact_closer<Method, Arch>(hit, c, pid, best, P,
-                                              [&](std::size_t) { return scalar_ray<Method>(this->rays, this->ray); });
+                                              [&](std::size_t) { return scalar_ray(this->rays, this->ray); });
         } else {
           closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
         }
@@ -136,7 +136,7 @@ struct BlockTracer : TracerBase<Method_, Arch> {
   // to the lower prim.
   bool closer_lane(const typename Best<Arch>::Spilled& s, std::size_t j, std::size_t w) const {
     if constexpr (exact_order<Method>)  // U holds the bound on |t~ - t|
-      return exact_beats<Method>(scalar_ray<Method>(this->rays, this->ray), P, s.prim[j], s.t[j], s.U[j], s.prim[w],
+      return exact_beats<Method>(scalar_ray(this->rays, this->ray), P, s.prim[j], s.t[j], s.U[j], s.prim[w],
                                  s.t[w], s.U[w]);
     if (s.t[j] != s.t[w]) return s.t[j] < s.t[w];
     return s.prim[j] < s.prim[w];

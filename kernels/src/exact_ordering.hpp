@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "polyhit/method.hpp"
+#include "polyhit/simd/spilled_rays.hpp"
 #include "prepared.hpp"
 #include "ray_plumbing.hpp"
 
@@ -22,32 +23,18 @@ using simd::lanes;
 // (templates whose arguments do not name the ISA have internal linkage: see simd/lanes.hpp)
 namespace {
 // Ray i of the job as the exact hooks take it (tnear and tfar clamped, as in the lanes).
-template <class Method>
-typename Method::ScalarRay scalar_ray(const RayView& r, std::size_t i) {
+inline simd::ScalarRay scalar_ray(const RayView& r, std::size_t i) {
   return {{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]}, clamp_tnear(r.tnear[i]),
           clamp_tfar(r.tfar[i])};
 }
 }  // namespace
-
-// Rays in lanes, spilled for the hooks.
-template <class Method, class Arch>
-struct SpilledRays {
-  simd::LaneArray<Arch> v[8];
-  explicit SpilledRays(const simd::RayLanes<Arch>& r) {
-    for (int k = 0; k < 3; ++k) v[k] = simd::LaneArray<Arch>(r.o[k]), v[3 + k] = simd::LaneArray<Arch>(r.d[k]);
-    v[6] = simd::LaneArray<Arch>(r.tnear), v[7] = simd::LaneArray<Arch>(r.tfar);
-  }
-  typename Method::ScalarRay operator[](std::size_t j) const {
-    return {{v[0][j], v[1][j], v[2][j]}, {v[3][j], v[4][j], v[5][j]}, v[6][j], v[7][j]};
-  }
-};
 
 namespace {
 // The exact order: whether hit (t_p, bound U_p) on primitive p beats (t_q, U_q) on q, the
 // smaller exact t, ties to the lower prim. The bounds decide where they are apart; else
 // Method::order_t.
 template <class Method>
-bool exact_beats(const typename Method::ScalarRay& ray, const Prepared& P, std::int32_t p, float tp, float Up,
+bool exact_beats(const simd::ScalarRay& ray, const Prepared& P, std::int32_t p, float tp, float Up,
                  std::int32_t q, float tq, float Uq) {
   if (tp + Up < tq - Uq) return true;
   if (tp - Up > tq + Uq) return false;
@@ -57,7 +44,7 @@ bool exact_beats(const typename Method::ScalarRay& ray, const Prepared& P, std::
 
 // A hit's t, u, v and fan, from Method::refine.
 template <class Method>
-void finish_lane(const Prepared& P, const typename Method::ScalarRay& ray, std::int32_t prim, float& t, float& u,
+void finish_lane(const Prepared& P, const simd::ScalarRay& ray, std::int32_t prim, float& t, float& u,
                  float& v, std::int32_t& fan) {
   std::uint32_t f = 0;
   Method::refine(ray, P.record(std::size_t(prim)), t, u, v, f);
@@ -99,7 +86,7 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
     // (when the written hit is one of this soup's primitives)
     if constexpr (exact_order<Method>)
       if (t == h.t[i] && h.prim[i] < job.prims->prims)
-        closer = exact_beats<Method>(scalar_ray<Method>(job.rays, i), *job.prims, std::int32_t(prim), t, 0.f,
+        closer = exact_beats<Method>(scalar_ray(job.rays, i), *job.prims, std::int32_t(prim), t, 0.f,
                                      std::int32_t(h.prim[i]), h.t[i], 0.f);
     if (!closer) return;
   }
@@ -109,20 +96,17 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
 
 // The exact t, u, v and fan of each lane's closest hit (u = v = 0 on a miss, as for the others).
 template <class Method, class Arch>
-[[gnu::noinline]] void finish_exact(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch>& best) {
+[[gnu::noinline]] void finish_exact(const Prepared& P, const simd::SpilledRays<Arch>& ray, Best<Arch>& best) {
   auto s = best.spill();
-  const SpilledRays<Method, Arch> ray(rays);
   constexpr std::size_t W = lanes<Arch>::width;
   if constexpr (requires { &Method::template refine_lanes<Arch>; }) {
     // the method refines the packet's hits at once (fan stays as the test set it)
-    typename Method::ScalarRay r[W];
     const float* heads[W];
     for (std::size_t j = 0; j < W; ++j) {
-      r[j] = ray[j];
       heads[j] = s.prim[j] < 0 ? nullptr : P.record(std::size_t(s.prim[j])).head;
       if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
     }
-    Method::template refine_lanes<Arch>(W, r, heads, s.t, s.U, s.V);
+    Method::template refine_lanes<Arch>(W, ray.ray, heads, s.t, s.U, s.V);
   } else {
     for (std::size_t j = 0; j < W; ++j) {
       if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;

@@ -28,8 +28,9 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
     }
     any = valid & !todo;
   } else {
-    // exact_closer's rays (only named, not built, for the other methods)
-    [[maybe_unused]] std::conditional_t<exact_order<Method>, std::optional<SpilledRays<Method, Arch>>, char> spilled{};
+    // the rays for the exact-order hooks, spilled once per packet when first needed (only
+    // named, not built, for the other methods)
+    [[maybe_unused]] std::conditional_t<exact_order<Method>, std::optional<simd::SpilledRays<Arch>>, char> spilled{};
     for (std::size_t p = first; p < last; ++p) {
       const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
                                      P.slot_floats, P.count[p]};
@@ -53,7 +54,8 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
       if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
     }
     if constexpr (exact_order<Method>) {
-      finish_exact<Method, Arch>(P, lanes_in, best);
+      if (!spilled) spilled.emplace(lanes_in);
+      finish_exact<Method, Arch>(P, *spilled, best);
     } else {
       // finalize: one division per ray for u and v (0/1 on a miss)
       best.U = best.U / best.den;

@@ -339,9 +339,6 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
     const FT t = (n * (vec(poly.centre) - o)) / nd;
     bool at_end = false;
     if (!in_range(t, ray, at_end)) continue;
-    int winding = 0;
-    bool boundary = false;
-    const std::optional<int> fast = frame.ok ? fast_winding(poly.vertices, frame) : std::nullopt;
     if (ties == Ties::perturb) {
       const PerturbedWinding w = perturbed_winding(poly, o, d, ray);
       if (!(rule == FillRule::nonzero ? w.winding != 0 : (w.winding % 2) != 0)) continue;
@@ -350,6 +347,9 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
       found.push_back({h, t});
       continue;
     }
+    int winding = 0;
+    bool boundary = false;
+    const std::optional<int> fast = frame.ok ? fast_winding(poly.vertices, frame) : std::nullopt;
     if (fast) {
       winding = *fast;
     } else {

@@ -22,6 +22,7 @@
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/prim_record.hpp"
+#include "polyhit/simd/scalar_ray.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit {
@@ -72,7 +73,7 @@ concept PolygonMethod =
 // hit's t, u, v and fan.
 template <class M>
 concept ExactOrderMethod =
-    M::exact_order && requires(const typename M::ScalarRay& ray, const simd::PrimRecord& a, float& x,
+    M::exact_order && requires(const simd::ScalarRay& ray, const simd::PrimRecord& a, float& x,
                                std::uint32_t& fan) {
       { M::order_t(ray, a, a) } -> std::same_as<int>;
       M::refine(ray, a, x, x, x, fan);

@@ -52,6 +52,7 @@
 #include "polyhit/simd/exact_depth.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/prim_record.hpp"
+#include "polyhit/simd/lane_decisions.hpp"
 
 namespace polyhit::polygon {
 
@@ -65,7 +66,6 @@ struct ExactRule {
   static constexpr bool reports_fan = true;
   // The drivers order hits with order_t and finish the closest with refine (see above).
   static constexpr bool exact_order = true;
-  using ScalarRay = exact_lane::Ray;
 
   static int pack(const Geometry& g, float* head, float* slots) {
     float r = 0.f;
@@ -202,12 +202,7 @@ struct ExactRule {
                                              const Fetch& prim, typename simd::lanes<Arch>::M& accept,
                                              simd::Candidate<Arch>& hit) {
     constexpr std::size_t W = simd::lanes<Arch>::width;
-    bool lane[W], out[W];
-    simd::store_mask_lanes<Arch>(lane, which);
-    simd::store_mask_lanes<Arch>(out, accept);
-    simd::LaneArray<Arch> ray[8], plane[6];
-    for (int k = 0; k < 3; ++k) ray[k] = simd::LaneArray<Arch>(r.o[k]), ray[3 + k] = simd::LaneArray<Arch>(r.d[k]);
-    ray[6] = simd::LaneArray<Arch>(r.tnear), ray[7] = simd::LaneArray<Arch>(r.tfar);
+    simd::LaneArray<Arch> plane[6];
     for (int f = 0; f < 6; ++f) plane[f] = simd::LaneArray<Arch>(prim(nx + f));
     const int slots = prim.max_count() + 1;
     std::vector<simd::LaneArray<Arch>> v(static_cast<std::size_t>(slots) * slot_count);
@@ -220,7 +215,6 @@ struct ExactRule {
       simd::store_mask_lanes<Arch>(live, prim.live(i));
       for (std::size_t j = 0; j < W; ++j) count[j] += live[j];
     }
-    simd::LaneArray<Arch> t(hit.t), err(hit.U);
     // one lane's vertices: a buffer of this function's own (a std::vector<float> here
     // would be a template instance that names no ISA: tests/isa_symbols.cmake)
     struct Buffer {
@@ -228,17 +222,11 @@ struct ExactRule {
       explicit Buffer(std::size_t n) : p(new float[n]) {}
       ~Buffer() { delete[] p; }
     } verts(v.size());
-    for (std::size_t j = 0; j < W; ++j) {
-      if (!lane[j]) continue;
+    simd::decide_each_lane<Arch>(which, r, accept, hit, [&](const simd::ScalarRay& ray, std::size_t j) {
       for (std::size_t f = 0; f < v.size(); ++f) verts.p[f] = v[f][j];
       const float nc[6] = {plane[0][j], plane[1][j], plane[2][j], plane[3][j], plane[4][j], plane[5][j]};
-      const exact_lane::Ray ray_j{{ray[0][j], ray[1][j], ray[2][j]}, {ray[3][j], ray[4][j], ray[5][j]}, ray[6][j], ray[7][j]};
-      const exact_lane::Decision d = exact_lane::decide(ray_j, {nc, nc + 3, verts.p, count[j]}, Cull, EvenOdd);
-      out[j] = d.hit, t[j] = d.t, err[j] = d.t_err;
-    }
-    accept = simd::load_mask_lanes<Arch>(out);
-    hit.t = t.get();
-    hit.U = err.get();
+      return exact_lane::decide(ray, {nc, nc + 3, verts.p, count[j]}, Cull, EvenOdd);
+    });
   }
 
   static exact_lane::Poly poly(const simd::PrimRecord& p) { return {p.head + nx, p.head + cx, p.slots, p.count}; }

@@ -54,6 +54,7 @@
 #include "polyhit/simd/exact_depth.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/prim_record.hpp"
+#include "polyhit/simd/lane_decisions.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
 #include "polyhit/triangle/exact_refine.hpp"
 #include "polyhit/types.hpp"
@@ -69,7 +70,6 @@ struct Exact {
   static constexpr bool reports_fan = false;
   // The drivers order hits with order_t and finish the closest with refine (see above).
   static constexpr bool exact_order = true;
-  using ScalarRay = exact_lane::Ray;
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
     const float values[9] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
@@ -169,30 +169,13 @@ struct Exact {
   [[gnu::noinline]] static void decide_lanes(typename simd::lanes<Arch>::M which, const simd::RayLanes<Arch>& r,
                                              const Fetch& prim, typename simd::lanes<Arch>::M& accept,
                                              simd::Candidate<Arch>& hit) {
-    constexpr std::size_t W = simd::lanes<Arch>::width;
-    bool lane[W], out[W];
-    simd::store_mask_lanes<Arch>(lane, which);
-    simd::store_mask_lanes<Arch>(out, accept);
-    simd::LaneArray<Arch> ray[8], v[9];
-    for (int k = 0; k < 3; ++k) ray[k] = simd::LaneArray<Arch>(r.o[k]), ray[3 + k] = simd::LaneArray<Arch>(r.d[k]);
-    ray[6] = simd::LaneArray<Arch>(r.tnear), ray[7] = simd::LaneArray<Arch>(r.tfar);
+    simd::LaneArray<Arch> v[9];
     for (int f = 0; f < 9; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
-    simd::LaneArray<Arch> t(hit.t), err(hit.U);
-    for (std::size_t j = 0; j < W; ++j) {
-      if (!lane[j]) continue;
+    simd::decide_each_lane<Arch>(which, r, accept, hit, [&](const simd::ScalarRay& ray, std::size_t j) {
       float tri[9];
       for (int f = 0; f < 9; ++f) tri[f] = v[f][j];
-      const exact_lane::Decision d = exact_lane::decide(lane_ray<Arch>(ray, j), tri, Cull);
-      out[j] = d.hit, t[j] = d.t, err[j] = d.t_err;
-    }
-    accept = simd::load_mask_lanes<Arch>(out);
-    hit.t = t.get();
-    hit.U = err.get();
-  }
-
-  template <class Arch>
-  static exact_lane::Ray lane_ray(const simd::LaneArray<Arch> (&ray)[8], std::size_t j) {
-    return {{ray[0][j], ray[1][j], ray[2][j]}, {ray[3][j], ray[4][j], ray[5][j]}, ray[6][j], ray[7][j]};
+      return exact_lane::decide(ray, tri, Cull);
+    });
   }
 
   // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output.

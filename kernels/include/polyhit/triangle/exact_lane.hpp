@@ -8,12 +8,12 @@
 
 #include <cstdint>
 
+#include "polyhit/simd/scalar_ray.hpp"
+
 namespace polyhit::triangle::exact_lane {
 
 // One ray, as floats taken exactly (tnear and tfar already clamped to finite values).
-struct Ray {
-  float o[3], d[3], tnear, tfar;
-};
+using Ray = simd::ScalarRay;
 
 // One lane's answer: hit, and for a hit a float t with |t - exact t| <= t_err.
 struct Decision {

@@ -10,19 +10,15 @@
 
 #include <cmath>
 
+#include "polyhit/simd/vec3.hpp"
 #include "scenes/scenes.hpp"
 #include "support/rays.hpp"
 
 namespace polyhit::testing {
 namespace {
 
-struct D3 {
-  double x, y, z;
-};
-D3 d3(Vec3 v) { return {v.x, v.y, v.z}; }
-D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+using D3 = simd::V3<double>;
+D3 d3(Vec3 v) { return {{v.x, v.y, v.z}}; }
 double len(D3 a) { return std::sqrt(dot(a, a)); }
 
 // Is the ray clear of every face's boundary? Faces are convex, as vertex lists.
@@ -34,7 +30,7 @@ bool clear_of_edges(const std::vector<std::vector<Vec3>>& faces, Vec3 o, Vec3 d)
     const double nd = dot(n, D);
     if (std::abs(nd) < 0.1 * len(n) * len(D)) return false;  // near grazing magnifies every error
     const double t = dot(n, d3(f[0]) - O) / nd;
-    const D3 p{O.x + t * D.x, O.y + t * D.y, O.z + t * D.z};
+    const D3 p = O + t * D;
     // signed distance to each edge line, over the face's size
     double size = 0;
     for (std::size_t k = 0; k < f.size(); ++k) size = std::max(size, len(d3(f[k]) - d3(f[0])));

@@ -11,6 +11,7 @@
 #include "newell.hpp"
 #include "polyhit/triangulate.hpp"
 #include "scene_blocks.hpp"
+#include "polyhit/simd/vec3.hpp"
 
 namespace polyhit {
 
@@ -92,12 +93,13 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
     // signs aligned to the largest: the plane's normal, oriented by that term.
     double fan[3] = {0, 0, 0}, absolute = 0, largest[3] = {0, 0, 0}, largest_len = 0;
     std::vector<std::array<double, 3>> terms;
+    const simd::V3<double> centre{{c[0], c[1], c[2]}};
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3& p = poly[i];
       const Vec3& q = poly[(i + 1) % n];
-      const double a[3] = {p.x - c[0], p.y - c[1], p.z - c[2]}, b[3] = {q.x - c[0], q.y - c[1], q.z - c[2]};
-      const std::array<double, 3> t = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-      const double l = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+      const simd::V3<double> cr = simd::cross(simd::v3d(p) - centre, simd::v3d(q) - centre);
+      const std::array<double, 3> t = {cr[0], cr[1], cr[2]};
+      const double l = std::sqrt(simd::dot(cr, cr));
       absolute += l;
       if (l > largest_len) largest_len = l, largest[0] = t[0], largest[1] = t[1], largest[2] = t[2];
       terms.push_back(t);

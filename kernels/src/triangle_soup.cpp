@@ -8,6 +8,7 @@
 #include "faces.hpp"
 #include "polyhit/triangulate.hpp"
 #include "scene_blocks.hpp"
+#include "polyhit/simd/vec3.hpp"
 
 namespace polyhit {
 
@@ -18,9 +19,8 @@ namespace {
 // zeros, which every test rejects (den = 0, n = 0, or all edge functions 0); without
 // this, the shear of watertight could round three collinear points into a sliver.
 bool zero_area(const std::array<Vec3, 3>& p) {
-  const double e1[3] = {double(p[1].x) - p[0].x, double(p[1].y) - p[0].y, double(p[1].z) - p[0].z};
-  const double e2[3] = {double(p[2].x) - p[0].x, double(p[2].y) - p[0].y, double(p[2].z) - p[0].z};
-  return e1[1] * e2[2] - e1[2] * e2[1] == 0 && e1[2] * e2[0] - e1[0] * e2[2] == 0 && e1[0] * e2[1] - e1[1] * e2[0] == 0;
+  const simd::V3<double> n = simd::cross(simd::v3d(p[1]) - simd::v3d(p[0]), simd::v3d(p[2]) - simd::v3d(p[0]));
+  return n[0] == 0 && n[1] == 0 && n[2] == 0;
 }
 
 template <class Method>

@@ -1,4 +1,5 @@
 #include "polyhit/triangulate.hpp"
+#include "polyhit/simd/vec3.hpp"
 
 #include <cmath>
 
@@ -25,10 +26,8 @@ Projected project(std::span<const Vec3> p) {
   // a bowtie's lobes cancel in the Newell sum: then its largest fan term gives the plane
   double largest = 0, sum = 0;
   for (std::size_t i = 1; i + 1 < m; ++i) {
-    const double u[3] = {double(p[i].x) - p[0].x, double(p[i].y) - p[0].y, double(p[i].z) - p[0].z};
-    const double v[3] = {double(p[i + 1].x) - p[0].x, double(p[i + 1].y) - p[0].y, double(p[i + 1].z) - p[0].z};
-    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const simd::V3<double> c = simd::cross(simd::v3d(p[i]) - simd::v3d(p[0]), simd::v3d(p[i + 1]) - simd::v3d(p[0]));
+    const double len = std::sqrt(simd::dot(c, c));
     sum += len;
     if (len > largest) largest = len, fallback[0] = c[0], fallback[1] = c[1], fallback[2] = c[2];
   }

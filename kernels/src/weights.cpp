@@ -5,6 +5,7 @@
 
 #include "convexity.hpp"
 #include "newell.hpp"
+#include "polyhit/simd/vec3.hpp"
 
 namespace polyhit {
 
@@ -28,7 +29,7 @@ Planar to_plane(std::span<const Vec3> poly, const Vec3& p) {
   for (int c = 0; c < 3; ++c) e1[c] -= dn * nrm[c];
   const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
   for (double& c : e1) c /= l1;
-  const double e2[3] = {nrm[1] * e1[2] - nrm[2] * e1[1], nrm[2] * e1[0] - nrm[0] * e1[2], nrm[0] * e1[1] - nrm[1] * e1[0]};
+  const simd::V3<double> e2 = simd::cross(simd::V3<double>{{nrm[0], nrm[1], nrm[2]}}, simd::V3<double>{{e1[0], e1[1], e1[2]}});
   Planar out;
   const auto u = [&](const Vec3& v) { return v.x * e1[0] + v.y * e1[1] + double(v.z) * e1[2]; };
   const auto w = [&](const Vec3& v) { return v.x * e2[0] + v.y * e2[1] + double(v.z) * e2[2]; };

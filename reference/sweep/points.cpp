@@ -6,6 +6,7 @@
 
 #include "embree/embree_scene.hpp"
 #include "exact/oracle.hpp"
+#include "polyhit/simd/vec3.hpp"
 #include "polyhit/triangulate.hpp"
 
 namespace polyhit::sweep {
@@ -22,17 +23,10 @@ constexpr double pi = std::numbers::pi;
 double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 int integer(Rng& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
-struct D3 {
-  double x, y, z;
-};
-D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-D3 operator*(double s, D3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+using D3 = simd::V3<double>;
 D3 unit(D3 a) { return (1 / std::sqrt(dot(a, a))) * a; }
-D3 d3(Vec3 v) { return {v.x, v.y, v.z}; }
-Vec3 f3(D3 v) { return {float(v.x), float(v.y), float(v.z)}; }
+D3 d3(Vec3 v) { return {{v.x, v.y, v.z}}; }
+Vec3 f3(D3 v) { return {float(v[0]), float(v[1]), float(v[2])}; }
 D3 random_unit(Rng& rng) {
   for (;;) {
     const D3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
@@ -43,7 +37,7 @@ D3 random_unit(Rng& rng) {
 // An orthonormal frame (e1, e2, n) with a random n.
 void random_frame(Rng& rng, D3& e1, D3& e2, D3& n) {
   n = random_unit(rng);
-  e1 = unit(cross(n, std::abs(n.x) < 0.9 ? D3{1, 0, 0} : D3{0, 1, 0}));
+  e1 = unit(cross(n, std::abs(n[0]) < 0.9 ? D3{1, 0, 0} : D3{0, 1, 0}));
   e2 = cross(n, e1);
 }
 // A fixed rotation, so that the sweeps' planes are not axis-aligned.
@@ -114,11 +108,11 @@ std::vector<Point> edge_distance(std::size_t rays, Rng& rng) {
     const D3 q = A + uniform(rng, 0.1, 0.9) * (B - A);
     D3 m = cross(B - A, normals[std::size_t(a.tri)]);
     if (dot(m, C - A) > 0) m = -1.0 * m;
-    a.axis = std::abs(m.x) >= std::abs(m.y) && std::abs(m.x) >= std::abs(m.z) ? 0 : std::abs(m.y) >= std::abs(m.z) ? 1 : 2;
-    a.outward = (a.axis == 0 ? m.x : a.axis == 1 ? m.y : m.z) > 0 ? 1 : -1;
+    a.axis = std::abs(m[0]) >= std::abs(m[1]) && std::abs(m[0]) >= std::abs(m[2]) ? 0 : std::abs(m[1]) >= std::abs(m[2]) ? 1 : 2;
+    a.outward = m[a.axis] > 0 ? 1 : -1;
     a.q = f3(q);
     const D3 d{integer(rng, -16, 16) / 8.0, integer(rng, -16, 16) / 8.0, integer(rng, -16, 16) / 8.0};
-    if (d.x == 0 || d.y == 0 || d.z == 0 || std::abs(dot(unit(d), normals[std::size_t(a.tri)])) < 0.3) continue;
+    if (d[0] == 0 || d[1] == 0 || d[2] == 0 || std::abs(dot(unit(d), normals[std::size_t(a.tri)])) < 0.3) continue;
     a.d = f3(d);
     aims.push_back(a);
   }

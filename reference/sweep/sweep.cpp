@@ -95,16 +95,15 @@ std::vector<double> angle_errors(const fuzz::Case& c, const PolygonSoup& soup, c
     if (nd == 0) continue;
     const double t = (double(n.x) * (double(cen.x) - o.x) + double(n.y) * (double(cen.y) - o.y) +
                       double(n.z) * (double(cen.z) - o.z)) / nd;
-    const float p[3] = {float(double(o.x) - cen.x + t * d.x), float(double(o.y) - cen.y + t * d.y),
-                        float(double(o.z) - cen.z + t * d.z)};
+    const simd::V3<float> p{{float(double(o.x) - cen.x + t * d.x), float(double(o.y) - cen.y + t * d.y),
+                             float(double(o.z) - cen.z + t * d.z)}};
     const auto poly = soup.polygon(f);
-    const float nn[3] = {n.x, n.y, n.z};
     const auto vertex = [&](int k, int axis) {
       const Vec3 v = poly[std::size_t(k) % poly.size()];
       return component(v, axis) - component(cen, axis);
     };
     const float sum = polygon::WindingAngle::angle_sum<simd::scalar_arch>(
-        nn, soup.normal_length(f), p, int(poly.size()), vertex, [](int) { return true; });
+        simd::v3(n), soup.normal_length(f), p, int(poly.size()), vertex, [](int) { return true; });
     // the sum's distance to the nearest multiple of 2 pi: a sum of signed angles around a
     // closed polygon is exactly 2 pi w for any P off the boundary, so this is its accumulated error
     const double turns = double(sum) / (2 * std::numbers::pi);

@@ -44,7 +44,7 @@ struct Crossing : simd::PlainRay {
     using F = typename simd::lanes<Arch>::F;
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
-    F n[3], oc[3];
+    simd::V3<F> n, oc;
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
     F px, py;
     project_hit<Arch>(r, oc, hit.t, axis, px, py);

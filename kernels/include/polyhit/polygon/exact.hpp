@@ -120,10 +120,9 @@ struct ExactRule {
     hit.t = F(simd::inf), hit.U = hit.V = F(0.f), hit.den = F(1.f), hit.fan = I(0);
 
     // depth at the soup's plane
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oc[3] = {prim(cx) - r.o[0], prim(cy) - r.o[1], prim(cz) - r.o[2]};
-    const F T = n[0] * oc[0] + n[1] * oc[1] + n[2] * oc[2];
-    const F den = n[0] * r.d[0] + n[1] * r.d[1] + n[2] * r.d[2];
+    const simd::V3<F> n = simd::fields3(prim, nx), oc = simd::fields3(prim, cx) - r.o;
+    const F T = simd::dot(n, oc);
+    const F den = simd::dot(n, r.d);
     F m = rd.o_max + prim(radius);
     const simd::ExactDepth<Arch> z = simd::exact_depth<Arch>(T, den, prim(n1) * m * F(0x1p-21f) + F(0x1p-140f),
                                                              prim(n1) * rd.dk * F(0x1p-22f) + F(0x1p-140f), r);
@@ -138,9 +137,9 @@ struct ExactRule {
       // too). w = (c - o) x d has |w~ - w| <= 14u |c - o| |d|, so |w~|^2 is within
       // 2^-19 |c - o|^2 |d|^2 of the exact |w|^2 = dist^2 |d|^2; the stored r^2 has 2^-16
       // to spare for the rest of the roundings. Infinite or NaN terms never cull.
-      const F w[3] = {oc[1] * r.d[2] - oc[2] * r.d[1], oc[2] * r.d[0] - oc[0] * r.d[2], oc[0] * r.d[1] - oc[1] * r.d[0]};
-      const F q = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-      const F oo = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2];
+      const simd::V3<F> w = simd::cross(oc, r.d);
+      const F q = simd::dot(w, w);
+      const F oo = simd::dot(oc, oc);
       live = live & !(q - oo * rd.d2 * F(0x1p-18f) > prim(ball) * rd.d2 + F(0x1p-100f));
     }
 

@@ -9,7 +9,6 @@
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/polygon/plane_step.hpp"
-#include "polyhit/simd/triple.hpp"
 
 namespace polyhit::polygon {
 
@@ -29,9 +28,8 @@ struct FanBarycentric : simd::PlainRay {
     for (std::size_t i = 0; i <= n; ++i) {
       const Vec3 b = relative(g.vertices[i % n], g);
       const Vec3 c = relative(g.vertices[(i + 1) % n], g);
-      const float e1[3] = {b.x - a.x, b.y - a.y, b.z - a.z}, e2[3] = {c.x - a.x, c.y - a.y, c.z - a.z};
-      const float area = g.normal[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + g.normal[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
-                         g.normal[2] * (e1[0] * e2[1] - e1[1] * e2[0]);
+      const simd::V3<float> n{{g.normal[0], g.normal[1], g.normal[2]}};
+      const float area = simd::dot(n, simd::cross(simd::v3(b) - simd::v3(a), simd::v3(c) - simd::v3(a)));
       float* s = slots + i * slot_count;
       s[vx] = b.x, s[vy] = b.y, s[vz] = b.z;
       s[inv_area] = area != 0.f ? 1.f / area : 0.f;
@@ -48,19 +46,20 @@ struct FanBarycentric : simd::PlainRay {
     using I = typename simd::lanes<Arch>::I;
     const auto& r = rd.ray;
     const F zero(0.f);
-    F n[3], oc[3];
+    simd::V3<F> n, oc;
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
     const F t = hit.t;
 
-    const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
-    const F a[3] = {prim.slot(0, vx) - p[0], prim.slot(0, vy) - p[1], prim.slot(0, vz) - p[2]};
-    F b[3] = {prim.slot(1, vx) - p[0], prim.slot(1, vy) - p[1], prim.slot(1, vz) - p[2]};
-    F area_ab = simd::triple<Arch>(n, a, b);  // n.((A-P) x (B-P)), 2 D(ABP) up to |n|
+    using V = simd::V3<F>;
+    const V p = oc + t * r.d;  // relative to c
+    const V a = simd::slot3(prim, 0, vx) - p;
+    V b = simd::slot3(prim, 1, vx) - p;
+    F area_ab = simd::dot(n, simd::cross(a, b));  // n.((A-P) x (B-P)), 2 D(ABP) up to |n|
     M found = M(false);
     for (int f = 0; f + 2 <= prim.max_count(); ++f) {
-      const F c[3] = {prim.slot(f + 2, vx) - p[0], prim.slot(f + 2, vy) - p[1], prim.slot(f + 2, vz) - p[2]};
-      const F area_bc = simd::triple<Arch>(n, b, c);
-      const F area_ca = simd::triple<Arch>(n, c, a);
+      const V c = simd::slot3(prim, f + 2, vx) - p;
+      const F area_bc = simd::dot(n, simd::cross(b, c));
+      const F area_ca = simd::dot(n, simd::cross(c, a));
       const F inv = prim.slot(f + 1, inv_area);
       const F l1 = area_bc * inv, l2 = area_ca * inv, l3 = area_ab * inv;
       // the sum is 1 in real arithmetic; >= 0.5 rejects a far hit point that absorbed the
@@ -74,7 +73,7 @@ struct FanBarycentric : simd::PlainRay {
       found = found | here;
       // the next fan triangle's D(A, B', P) is this one's -D(A, P, C) = D(C, A, P) negated: exact
       area_ab = simd::negate(area_ca);
-      b[0] = c[0], b[1] = c[1], b[2] = c[2];
+      b = c;
     }
     return valid & found;
   }

@@ -55,7 +55,7 @@ struct Halfspace : simd::PlainRay {
     using I = typename simd::lanes<Arch>::I;
     const auto& r = rd.ray;
     const F zero(0.f);
-    F n[3], oc[3];
+    simd::V3<F> n, oc;
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
     F px, py;
     project_hit<Arch>(r, oc, hit.t, axis, px, py);

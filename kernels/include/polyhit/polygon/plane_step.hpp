@@ -10,11 +10,11 @@ namespace polyhit::polygon {
 // n and oc = o - c for the test's body. Returns false when no lane is left.
 template <bool Cull, class Arch, class Fetch>
 inline bool plane_step(typename simd::lanes<Arch>::M& valid, const simd::RayLanes<Arch>& r, const Fetch& prim,
-                       typename simd::lanes<Arch>::F (&n)[3], typename simd::lanes<Arch>::F (&oc)[3],
+                       simd::V3<typename simd::lanes<Arch>::F>& n, simd::V3<typename simd::lanes<Arch>::F>& oc,
                        simd::Candidate<Arch>& hit) {
   using F = typename simd::lanes<Arch>::F;
   using I = typename simd::lanes<Arch>::I;
-  for (int a = 0; a < 3; ++a) n[a] = prim(a), oc[a] = r.o[a] - prim(3 + a);
+  n = simd::fields3(prim, 0), oc = r.o - simd::fields3(prim, 3);
   hit.t = simd::intersect_plane<Cull, Arch>(valid, r, n, oc);
   hit.U = hit.V = F(0.f);
   hit.den = F(1.f);
@@ -24,7 +24,7 @@ inline bool plane_step(typename simd::lanes<Arch>::M& valid, const simd::RayLane
 
 // The hit point o + t d relative to c, projected by dropping `axis`.
 template <class Arch>
-inline void project_hit(const simd::RayLanes<Arch>& r, const typename simd::lanes<Arch>::F (&oc)[3],
+inline void project_hit(const simd::RayLanes<Arch>& r, const simd::V3<typename simd::lanes<Arch>::F>& oc,
                         typename simd::lanes<Arch>::F t, int axis, typename simd::lanes<Arch>::F& px,
                         typename simd::lanes<Arch>::F& py) {
   const int i = (axis + 1) % 3, j = (axis + 2) % 3;

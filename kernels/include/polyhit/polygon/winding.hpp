@@ -52,7 +52,7 @@ struct Winding {
     using F = typename simd::lanes<Arch>::F;
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
-    F n[3], oc[3];
+    simd::V3<F> n, oc;
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
 
     const F zero(0.f), one(1.f);

@@ -36,20 +36,21 @@ struct WindingAngle : simd::PlainRay {
   // 0 again), `live(i)` whether edge i exists in this lane. Public so that the sweeps can
   // measure its accumulated error against the exact winding number.
   template <class Arch, class Vertex, class Live>
-  static typename simd::lanes<Arch>::F angle_sum(const typename simd::lanes<Arch>::F n[3],
+  static typename simd::lanes<Arch>::F angle_sum(const simd::V3<typename simd::lanes<Arch>::F>& n,
                                                  typename simd::lanes<Arch>::F len,
-                                                 const typename simd::lanes<Arch>::F p[3], int count,
+                                                 const simd::V3<typename simd::lanes<Arch>::F>& p, int count,
                                                  const Vertex& vertex, const Live& live) {
     using F = typename simd::lanes<Arch>::F;
-    F a[3] = {vertex(0, 0) - p[0], vertex(0, 1) - p[1], vertex(0, 2) - p[2]};
+    using V = simd::V3<F>;
+    const auto vertex_rel = [&](int i) { return V{{vertex(i, 0), vertex(i, 1), vertex(i, 2)}} - p; };
+    V a = vertex_rel(0);
     F sum(0.f);
     for (int i = 0; i < count; ++i) {
-      const F b[3] = {vertex(i + 1, 0) - p[0], vertex(i + 1, 1) - p[1], vertex(i + 1, 2) - p[2]};
-      const F sine = n[0] * (a[1] * b[2] - a[2] * b[1]) + n[1] * (a[2] * b[0] - a[0] * b[2]) +
-                     n[2] * (a[0] * b[1] - a[1] * b[0]);
-      const F cosine = len * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+      const V b = vertex_rel(i + 1);
+      const F sine = simd::dot(n, simd::cross(a, b));
+      const F cosine = len * simd::dot(a, b);
       sum = sum + simd::select(live(i), simd::atan2<Arch>(sine, cosine), F(0.f));
-      a[0] = b[0], a[1] = b[1], a[2] = b[2];
+      a = b;
     }
     return sum;
   }
@@ -59,11 +60,11 @@ struct WindingAngle : simd::PlainRay {
                                              const Fetch& prim, int, simd::Candidate<Arch>& hit) {
     using F = typename simd::lanes<Arch>::F;
     const auto& r = rd.ray;
-    F n[3], oc[3];
+    simd::V3<F> n, oc;
     if (!plane_step<Cull, Arch>(valid, r, prim, n, oc, hit)) return valid;
     const F t = hit.t;
 
-    const F p[3] = {oc[0] + t * r.d[0], oc[1] + t * r.d[1], oc[2] + t * r.d[2]};  // relative to c
+    const simd::V3<F> p = oc + t * r.d;  // relative to c
     const F sum = angle_sum<Arch>(
         n, prim(nlen), p, prim.max_count(), [&](int i, int k) { return prim.slot(i, vx + k); },
         [&](int i) { return prim.live(i); });

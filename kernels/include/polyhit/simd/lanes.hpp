@@ -11,6 +11,7 @@
 // the ODR merge and run on a CPU without AVX-512.
 #pragma once
 
+#include "polyhit/simd/vec3.hpp"
 #include <cassert>  // xsimd_arch.hpp uses assert without including it
 #include <bit>
 #include <cstddef>
@@ -149,13 +150,11 @@ inline void store_mask_lanes(bool* p, typename lanes<Arch>::M m) {
   else m.store_unaligned(p);
 }
 
-// A ray in lanes. o and d are indexable by axis so that a kernel can pick the
-// components a projection keeps with a packet-uniform index instead of a select.
+// A ray in lanes.
 template <class Arch>
 struct RayLanes {
   using F = typename lanes<Arch>::F;
-  F o[3];
-  F d[3];
+  V3<F> o, d;
   F tnear, tfar;
 };
 

@@ -15,11 +15,11 @@ namespace polyhit::simd {
 // caller keeps: the hit point relative to c is then oc + t d.
 template <bool Cull, class Arch>
 inline typename lanes<Arch>::F intersect_plane(typename lanes<Arch>::M& valid, const RayLanes<Arch>& r,
-                                               const typename lanes<Arch>::F (&n)[3],
-                                               const typename lanes<Arch>::F (&oc)[3]) {
+                                               const V3<typename lanes<Arch>::F>& n,
+                                               const V3<typename lanes<Arch>::F>& oc) {
   using F = typename lanes<Arch>::F;
-  const F nd = n[0] * r.d[0] + n[1] * r.d[1] + n[2] * r.d[2];
-  const F t = (n[0] * oc[0] + n[1] * oc[1] + n[2] * oc[2]) / simd::negate(nd);
+  const F nd = dot(n, r.d);
+  const F t = dot(n, oc) / simd::negate(nd);
   valid = valid & (nd != F(0.f)) & (t >= r.tnear) & (t <= r.tfar);
   if constexpr (Cull) valid = valid & (nd < F(0.f));
   return t;

@@ -13,7 +13,6 @@
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/simd/plane.hpp"
-#include "polyhit/simd/triple.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
@@ -26,10 +25,9 @@ struct Barycentric : simd::PlainRay {
   static constexpr bool reports_fan = false;
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
-    const float e1[3] = {p[1].x - p[0].x, p[1].y - p[0].y, p[1].z - p[0].z};
-    const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
-    const float n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-    const float nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const simd::V3<float> a = simd::v3(p[0]), e1 = simd::v3(p[1]) - a, e2 = simd::v3(p[2]) - a;
+    const simd::V3<float> n = simd::cross(e1, e2);
+    const float nn = simd::dot(n, n);
     const float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
                                        n[0],   n[1],   n[2],   nn > 0.f ? 1.f / nn : 0.f};
     for (int i = 0; i < field_count; ++i) out[i] = values[i];
@@ -42,24 +40,25 @@ struct Barycentric : simd::PlainRay {
                                              const Fetch& prim, int, simd::Candidate<Arch>& hit) {
     using F = typename simd::lanes<Arch>::F;
     const auto& r = rd.ray;
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
+    using V = simd::V3<F>;
+    const V n = simd::fields3(prim, nx);
     const F zero(0.f);
 
     // intersect the plane through A
-    const F oa[3] = {r.o[0] - prim(ax), r.o[1] - prim(ay), r.o[2] - prim(az)};
+    const V oa = r.o - simd::fields3(prim, ax);
     const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oa);
 
     // the hit point relative to A, and each vertex relative to it
-    const F p[3] = {oa[0] + t * r.d[0], oa[1] + t * r.d[1], oa[2] + t * r.d[2]};
-    const F a[3] = {simd::negate(p[0]), simd::negate(p[1]), simd::negate(p[2])};
-    const F b[3] = {prim(bx) - p[0], prim(by) - p[1], prim(bz) - p[2]};
-    const F c[3] = {prim(cx) - p[0], prim(cy) - p[1], prim(cz) - p[2]};
+    const V p = oa + t * r.d;
+    const V a{{simd::negate(p[0]), simd::negate(p[1]), simd::negate(p[2])}};
+    const V b = simd::fields3(prim, bx) - p;
+    const V c = simd::fields3(prim, cx) - p;
 
     // signed areas, each n.((Y-P) x (Z-P)), over the full triangle's n.n
     const F inv = prim(inv_nn);
-    const F l1 = simd::triple<Arch>(n, b, c) * inv;
-    const F l2 = simd::triple<Arch>(n, c, a) * inv;
-    const F l3 = simd::triple<Arch>(n, a, b) * inv;
+    const F l1 = simd::dot(n, simd::cross(b, c)) * inv;
+    const F l2 = simd::dot(n, simd::cross(c, a)) * inv;
+    const F l3 = simd::dot(n, simd::cross(a, b)) * inv;
     // l1 + l2 + l3 = 1 exactly in real arithmetic. The bounds reject inf/NaN from overflow,
     // and a hit point so far out on the plane (t ~ 10^6 on a unit triangle) that B - P and
     // C - P round to -P: then every area is 0, which would pass for "inside".

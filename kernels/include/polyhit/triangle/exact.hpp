@@ -109,15 +109,13 @@ struct Exact {
     hit.t = F(simd::inf), hit.U = F(0.f);
 
     // the vertices relative to the origin
-    F a[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) a[i][k] = prim(v0x + 3 * i + k) - r.o[k];
+    simd::V3<F> a[3];
+    for (int i = 0; i < 3; ++i) a[i] = simd::fields3(prim, v0x + 3 * i) - r.o;
 
     // the edge signs s01, s12, s20 as d . (A_i x A_j)
-    const auto cross_dot = [](const F (&x)[3], const F (&y)[3], const F (&z)[3]) {
-      return z[0] * (x[1] * y[2] - x[2] * y[1]) + z[1] * (x[2] * y[0] - x[0] * y[2]) + z[2] * (x[0] * y[1] - x[1] * y[0]);
-    };
-    const F s01 = cross_dot(a[0], a[1], r.d), s12 = cross_dot(a[1], a[2], r.d), s20 = cross_dot(a[2], a[0], r.d);
+    const F s01 = simd::dot(r.d, simd::cross(a[0], a[1]));
+    const F s12 = simd::dot(r.d, simd::cross(a[1], a[2]));
+    const F s20 = simd::dot(r.d, simd::cross(a[2], a[0]));
 
     // M, first as |o|_inf + max |v| (one add; rounding is monotone, so every |A~| is at
     // most that), and only where that leaves a lane undecided, as the largest |A~|
@@ -147,9 +145,9 @@ struct Exact {
 
     if (simd::any(accept)) {
       // depth: t~ = T~ / den~ and its bound (see above)
-      const F n[3] = {prim(nx), prim(ny), prim(nz)};
-      const F T = n[0] * a[0][0] + n[1] * a[0][1] + n[2] * a[0][2];
-      const F den = n[0] * r.d[0] + n[1] * r.d[1] + n[2] * r.d[2];
+      const simd::V3<F> n = simd::fields3(prim, nx);
+      const F T = simd::dot(n, a[0]);
+      const F den = simd::dot(n, r.d);
       const simd::ExactDepth<Arch> z =
           simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), rd.d_max * prim(den_err) + F(0x1p-140f), r);
       unsure = unsure | (accept & !(z.sure & (z.inside | z.outside)));

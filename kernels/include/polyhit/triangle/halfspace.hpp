@@ -25,9 +25,8 @@ struct Halfspace : simd::PlainRay {
   static constexpr bool reports_fan = false;
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
-    const float e1[3] = {p[1].x - p[0].x, p[1].y - p[0].y, p[1].z - p[0].z};
-    const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
-    const float n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const simd::V3<float> a = simd::v3(p[0]), e1 = simd::v3(p[1]) - a, e2 = simd::v3(p[2]) - a;
+    const simd::V3<float> n = simd::cross(e1, e2);
     const int d = polyhit::dominant_axis(n[0], n[1], n[2]);
     const int i = (d + 1) % 3, j = (d + 2) % 3;  // keeps (i, j, d) right-handed
     // the projected vertices relative to A: (0, 0), b, c
@@ -51,8 +50,8 @@ struct Halfspace : simd::PlainRay {
     using F = typename simd::lanes<Arch>::F;
     const auto& r = rd.ray;
     const F zero(0.f);
-    const F n[3] = {prim(nx), prim(ny), prim(nz)};
-    const F oa[3] = {r.o[0] - prim(ax), r.o[1] - prim(ay), r.o[2] - prim(az)};
+    const simd::V3<F> n = simd::fields3(prim, nx);
+    const simd::V3<F> oa = r.o - simd::fields3(prim, ax);
     const F t = simd::intersect_plane<Cull, Arch>(valid, r, n, oa);
 
     // project the hit point, relative to A: only the two kept components are needed

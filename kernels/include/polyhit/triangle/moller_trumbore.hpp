@@ -36,36 +36,31 @@ struct MollerTrumbore {
   }
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
-    const float e1[3] = {p[0].x - p[1].x, p[0].y - p[1].y, p[0].z - p[1].z};
-    const float e2[3] = {p[2].x - p[0].x, p[2].y - p[0].y, p[2].z - p[0].z};
-    float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],
-                                       e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                                       e1[0] * e2[1] - e1[1] * e2[0], 0.f};
+    const simd::V3<float> v0 = simd::v3(p[0]), e1 = v0 - simd::v3(p[1]), e2 = simd::v3(p[2]) - v0;
+    const simd::V3<float> g = simd::cross(e1, e2);
+    float values[field_count] = {v0[0], v0[1], v0[2], e1[0], e1[1], e1[2], e2[0], e2[1], e2[2], g[0], g[1], g[2], 0.f};
     // scaling by a power of two is exact (but for subnormals, which only weaken the guard)
-    values[g_guard] = 0x1p-16f * (std::fabs(values[gx]) + std::fabs(values[gy]) + std::fabs(values[gz]));
+    values[g_guard] = 0x1p-16f * (std::fabs(g[0]) + std::fabs(g[1]) + std::fabs(g[2]));
     for (int i = 0; i < field_count; ++i) out[i] = values[i];
     return 0;
   }
-
 
   template <bool Cull, class Arch, class Fetch>
   static typename simd::lanes<Arch>::M test(typename simd::lanes<Arch>::M valid, const RayData<Arch>& rd,
                                              const Fetch& prim, int /*prim_axis*/, simd::Candidate<Arch>& hit) {
     using F = typename simd::lanes<Arch>::F;
     const auto& r = rd.ray;
-    const F gx = prim(Field::gx), gy = prim(Field::gy), gz = prim(Field::gz);
+    const simd::V3<F> g = simd::fields3(prim, gx);
 
     // calculate denominator
-    const F cx = prim(v0x) - r.o[0], cy = prim(v0y) - r.o[1], cz = prim(v0z) - r.o[2];
-    const F rx = r.d[1] * cz - r.d[2] * cy;
-    const F ry = r.d[2] * cx - r.d[0] * cz;
-    const F rz = r.d[0] * cy - r.d[1] * cx;
-    const F den = r.d[0] * gx + r.d[1] * gy + r.d[2] * gz;
+    const simd::V3<F> c = simd::fields3(prim, v0x) - r.o;
+    const simd::V3<F> R = simd::cross(r.d, c);
+    const F den = simd::dot(r.d, g);
     const F abs_den = simd::abs(den);
 
     // perform edge tests, with the signs folded so that inside means U, V >= 0
-    const F U = simd::xorsign(prim(e2x) * rx + prim(e2y) * ry + prim(e2z) * rz, den);
-    const F V = simd::xorsign(prim(e1x) * rx + prim(e1y) * ry + prim(e1z) * rz, den);
+    const F U = simd::xorsign(simd::dot(simd::fields3(prim, e2x), R), den);
+    const F V = simd::xorsign(simd::dot(simd::fields3(prim, e1x), R), den);
     // abs_den <= max_float rejects den = inf/NaN, which would make u, v NaN. den = 0 needs
     // no test of its own: it leaves only U = V = 0, and then t = T/0 is NaN or +-inf, which
     // the depth test rejects (tnear and tfar are clamped to finite values).
@@ -79,7 +74,7 @@ struct MollerTrumbore {
     if constexpr (Cull) valid = valid & (den > F(0.f));
 
     // perform depth test (the comparisons are false for NaN)
-    const F T = simd::xorsign(cx * gx + cy * gy + cz * gz, den);
+    const F T = simd::xorsign(simd::dot(c, g), den);
     const F t = T / abs_den;
     valid = valid & (t >= r.tnear) & (t <= r.tfar);
 

@@ -1,5 +1,5 @@
 # Thin wrapper over CMake: every target installs missing Debian packages first.
-.PHONY: deps configure build test report sanitize bench clean
+.PHONY: deps configure build test report sanitize tsan coverage bench clean
 
 JOBS ?= $(shell nproc)
 
@@ -18,7 +18,8 @@ test: build
 report: build
 	@bash bench/report.sh
 
-sanitize: deps
+sanitize:
+	@bash cmake/install-deps.sh clang
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS)
 	@ctest --preset asan -j $(JOBS)
@@ -29,8 +30,25 @@ sanitize: deps
 	  -artifact_prefix=build-fuzz/ build-fuzz/corpus tests/libfuzzer/corpus \
 	  > build-fuzz/libfuzzer.log 2>&1; status=$$?; tail -4 build-fuzz/libfuzzer.log; exit $$status
 
+# ThreadSanitizer over the thread-safety tests (concurrent first use and queries, every
+# layout and scene model).
+tsan: deps
+	@cmake --preset tsan >/dev/null
+	@cmake --build --preset tsan -j $(JOBS)
+	@ctest --preset tsan
+
+# Line and branch coverage of kernels/ and reference/ over the whole test suite (gcov,
+# merged over the per-ISA translation units by gcovr); fails if kernels/ is under 97%.
+coverage:
+	@bash cmake/install-deps.sh gcovr
+	@cmake --preset coverage >/dev/null
+	@cmake --build --preset coverage -j $(JOBS)
+	@find build-coverage -name '*.gcda' -delete
+	@ctest --preset coverage -j $(JOBS); status=$$?; \
+	  bash cmake/coverage.sh build-coverage report/coverage && exit $$status
+
 bench: build
 	@bash bench/run.sh
 
 clean:
-	@rm -rf build build-asan build-fuzz report
+	@rm -rf build build-asan build-fuzz build-tsan build-coverage report

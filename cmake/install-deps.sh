@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages polyhit builds on, and only those that are missing.
 # Safe to run repeatedly: when everything is present it prints nothing and exits 0.
+# Arguments name extra packages that one make target needs (clang, gcovr).
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libcli11-dev nlohmann-json3-dev
   python3 python3-matplotlib
+  "$@"
 )
 
 missing=()

@@ -1,6 +1,12 @@
 # The GoogleTest suite. Each test file is its own executable, so that ctest runs them
 # in parallel and a failure names the file.
 
+# The instrumented builds (sanitizers, coverage) run shorter fuzz and sweep cases.
+set(short_tests OFF)
+if(POLYHIT_SANITIZE OR POLYHIT_COVERAGE)
+  set(short_tests ON)
+endif()
+
 function(polyhit_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -167,6 +173,10 @@ polyhit_cli_case(inside_bad_header COMMAND inside ARGS --scene ${cli_dir}/nested
 set(consumer_flags "")
 if(POLYHIT_SANITIZE)
   set(consumer_flags "-fsanitize=address,undefined")
+elseif(POLYHIT_COVERAGE)
+  set(consumer_flags "--coverage")
+elseif(POLYHIT_TSAN)
+  set(consumer_flags "-fsanitize=thread")
 endif()
 add_test(NAME find_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
@@ -178,8 +188,8 @@ add_test(NAME isa_symbols_are_private
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:polyhit_kernels>,|>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/isa_symbols.cmake)
 
-# A short fuzz against Embree (the sanitizer build runs a tenth of it).
-if(POLYHIT_SANITIZE)
+# A short fuzz against Embree (the sanitizer and coverage builds run a tenth of it).
+if(short_tests)
   set(fuzz_rays_triangles 5000)
   set(fuzz_rays_polygons 2000)
 else()
@@ -194,7 +204,7 @@ foreach(prims triangles polygons)
 endforeach()
 
 # Short sweeps: the stability guarantees (every sweep also checks no NaN and ISA identity).
-if(POLYHIT_SANITIZE)
+if(short_tests)
   set(sweep_rays 60)
 else()
   set(sweep_rays 400)
@@ -242,7 +252,7 @@ add_test(NAME fuzz_obj_scene
                  --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_obj.repro)
 # spot (5,856 triangles) judged in the embree model; soup and blocks must match it bit
 # for bit (the fuzz exits 1 on any model_mismatch)
-if(POLYHIT_SANITIZE)
+if(short_tests)
   set(fuzz_rays_spot 150)
 else()
   set(fuzz_rays_spot 1500)

@@ -30,13 +30,17 @@ TEST(Threads, ConcurrentQueriesOnOneSoupMatchTheSerialResult) {
   for (int k = 0; k < 8; ++k)
     threads.emplace_back([&, k] {
       const Layout layout = k % 2 ? Layout::primitive_lanes : Layout::ray_packets;
-      for (std::size_t i = 0; i < all_triangle_tests.size(); ++i) {
-        const Hits h = trace(tris, r, all_triangle_tests[(i + k) % 4], Isa::best, false, layout);
-        failures[k] += h.prim != tri_ref[(i + k) % 4].prim || h.t != tri_ref[(i + k) % 4].t;
+      // each thread starts at another test, so that every test is prepared in a race
+      const std::size_t nt = all_triangle_tests.size(), np = all_polygon_tests.size();
+      for (std::size_t i = 0; i < nt; ++i) {
+        const std::size_t t = (i + std::size_t(k)) % nt;
+        const Hits h = trace(tris, r, all_triangle_tests[t], Isa::best, false, layout);
+        failures[k] += h.prim != tri_ref[t].prim || h.t != tri_ref[t].t || h.u != tri_ref[t].u;
       }
-      for (std::size_t i = 0; i < all_polygon_tests.size(); ++i) {
-        const Hits h = trace(polys, r, all_polygon_tests[(i + k) % 5], Isa::best, false, layout);
-        failures[k] += h.prim != poly_ref[(i + k) % 5].prim || h.t != poly_ref[(i + k) % 5].t;
+      for (std::size_t i = 0; i < np; ++i) {
+        const std::size_t t = (i + std::size_t(k)) % np;
+        const Hits h = trace(polys, r, all_polygon_tests[t], Isa::best, false, layout);
+        failures[k] += h.prim != poly_ref[t].prim || h.t != poly_ref[t].t || h.u != poly_ref[t].u;
       }
     });
   for (auto& t : threads) t.join();
@@ -63,7 +67,7 @@ TEST(Threads, ConcurrentFirstUseOfEverySceneModelMatchesTheSerialSoup) {
   for (int k = 0; k < 6; ++k)
     threads.emplace_back([&, k] {
       for (std::size_t i = 0; i < all_triangle_tests.size(); ++i) {
-        const std::size_t t = (i + k) % 4;
+        const std::size_t t = (i + std::size_t(k)) % all_triangle_tests.size();
         Hits h(r.size());
         TriangleOptions o;
         o.test = all_triangle_tests[t], o.model = k % 2 ? Model::embree : Model::blocks;
@@ -73,6 +77,38 @@ TEST(Threads, ConcurrentFirstUseOfEverySceneModelMatchesTheSerialSoup) {
     });
   for (auto& t : threads) t.join();
   for (int k = 0; k < 6; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
+}
+
+TEST(Threads, ConcurrentFirstUseOfEverySceneModelOnPolygonsMatchesTheSerialSoup) {
+  scenes::Rng rng(33);
+  const scenes::Mesh m = scenes::random_convex_polygons(300, 3, 8, rng);
+  const scenes::RaySet rays = scenes::random_rays(m, 3000, rng);
+  const Rays r{rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.tnear, rays.tfar};
+  std::vector<Hits> ref;
+  for (PolygonTest t : all_polygon_tests) {
+    Hits h(r.size());
+    PolygonOptions o;
+    o.test = t, o.model = Model::soup;
+    intersect(PolygonSoup(m.positions, m.offsets, m.indices), r.view(), h.view(), o);
+    ref.push_back(h);
+  }
+  const PolygonSoup soup(m.positions, m.offsets, m.indices);
+  const std::size_t n = all_polygon_tests.size();
+  std::vector<std::thread> threads;
+  std::vector<int> failures(4, 0);
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t t = (i + std::size_t(k)) % n;
+        Hits h(r.size());
+        PolygonOptions o;
+        o.test = all_polygon_tests[t], o.model = k % 2 ? Model::embree : Model::blocks;
+        intersect(soup, r.view(), h.view(), o);
+        failures[k] += h.prim != ref[t].prim || h.t != ref[t].t || h.u != ref[t].u;
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
 }
 
 // The first large point-in-mesh query builds the closedness check and the winding grid

@@ -167,7 +167,7 @@ struct BlockTracer : TracerBase<Method_, Arch> {
 // the tests that need it): per_ray(i, key). Invalid rays get their miss written.
 template <class Tracer, class PerRay>
 void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
-  for_each_packet<typename Tracer::Method, 1>(job.rays, nullptr, job.rays.count, miss_writer<Tracer::any_hit>(job),
+  for_each_packet<1>(job.rays, nullptr, job.rays.count, Tracer::Method::buckets_rays_by_axis, miss_writer<Tracer::any_hit>(job),
                              [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
 }
 

@@ -99,8 +99,9 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   std::uint32_t pending[pending_max + W];
   std::size_t pending_count = 0;
   const auto on_invalid = miss_writer<AnyHit>(job);
+  const bool bucket = buckets_by_axis<Method>(job.last - job.first);
   const auto flush = [&] {
-    for_each_packet<Method, W>(r, pending, pending_count, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
+    for_each_packet<W>(r, pending, pending_count, true, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
       RayPacket<Arch> bucket;
       bucket.gather(r, ids, m);
       M any(false);
@@ -144,7 +145,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       valid = simd::load_mask_lanes<Arch>(packet.valid) & valid_lanes<Arch>(lanes_in);
     }
     int key = 0;
-    if constexpr (Method::buckets_rays_by_axis) key = uniform_axis_key<Arch>(lanes_in, valid);
+    if (bucket) key = uniform_axis_key<Arch>(lanes_in, valid);
     if (key < 0) {
       for (std::size_t j = 0; j < n; ++j) pending[pending_count++] = static_cast<std::uint32_t>(base + j);
       if (pending_count >= pending_max) flush();

@@ -125,13 +125,24 @@ struct RayPacket {
   }
 };
 
+// Whether the rays of a call over `prims` primitives go in packets of one ray_axis_key:
+// always for a test that needs it (buckets_rays_by_axis), and from buckets_rays_from
+// primitives on for one that permutes per lane but runs faster on uniform packets (there
+// the regrouping, paid once per ray, costs less than the per-lane selects of every test).
+template <class Method>
+bool buckets_by_axis(std::size_t prims) {
+  if constexpr (Method::buckets_rays_by_axis) return true;
+  else if constexpr (requires { Method::buckets_rays_from; }) return prims >= Method::buckets_rays_from;
+  else return false;
+}
+
 // Walks the rays idx[0..count) in packets of W valid rays. Invalid rays go to
-// on_invalid(i). A test that buckets rays by axis gets packets of one bucket, with the
-// bucket as `key`. `idx` may be null for the rays 0..count.
-template <class Method, std::size_t W, class OnInvalid, class OnPacket>
-void for_each_packet(const RayView& r, const std::uint32_t* idx, std::size_t count, OnInvalid&& on_invalid,
-                     OnPacket&& on_packet) {
-  constexpr std::size_t chunk = 256, buckets = Method::buckets_rays_by_axis ? 6 : 1;
+// on_invalid(i). With `bucket`, packets hold rays of one bucket, with the bucket as
+// `key`. `idx` may be null for the rays 0..count.
+template <std::size_t W, class OnInvalid, class OnPacket>
+void for_each_packet(const RayView& r, const std::uint32_t* idx, std::size_t count, bool bucket,
+                     OnInvalid&& on_invalid, OnPacket&& on_packet) {
+  constexpr std::size_t chunk = 256, buckets = 6;
   std::uint32_t index[buckets][chunk];
   for (std::size_t begin = 0; begin < count; begin += chunk) {
     const std::size_t end = count < begin + chunk ? count : begin + chunk;
@@ -143,7 +154,7 @@ void for_each_packet(const RayView& r, const std::uint32_t* idx, std::size_t cou
         continue;
       }
       std::size_t b = 0;
-      if constexpr (Method::buckets_rays_by_axis) b = simd::ray_axis_key(r.dir_x[i], r.dir_y[i], r.dir_z[i]);
+      if (bucket) b = std::size_t(simd::ray_axis_key(r.dir_x[i], r.dir_y[i], r.dir_z[i]));
       index[b][fill[b]++] = static_cast<std::uint32_t>(i);
     }
     for (std::size_t b = 0; b < buckets; ++b)

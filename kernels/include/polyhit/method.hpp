@@ -2,6 +2,7 @@
 //
 // A method is a struct of static members, written once over lanes<Arch> (simd/lanes.hpp):
 //   buckets_rays_by_axis  the drivers hand it packets whose rays share one ray_axis_key
+//   buckets_rays_from     (optional) the same from this many primitives per call on
 //   groups_prims_by_axis  pack() returns a per-primitive key that test() is given
 //   reports_fan           test() sets Candidate::fan (polygons: the fan triangle), or
 //                         for the exact-order methods (below), refine does

@@ -14,6 +14,8 @@
 // no cracks, no double hits. The plane (polygon/geometry.hpp) gives t only.
 #pragma once
 
+#include <cstddef>
+
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/exact_edge.hpp"
 #include "polyhit/polygon/plane_step.hpp"
@@ -24,7 +26,8 @@ namespace polyhit::polygon {
 struct Winding {
   enum Head { nx, ny, nz, cx, cy, cz, head_count };
   enum Slot { vx, vy, vz, slot_count };  // vertex i; slot n repeats vertex 0
-  static constexpr bool buckets_rays_by_axis = true;
+  static constexpr bool buckets_rays_by_axis = false;  // the sheared space permutes per lane
+  static constexpr std::size_t buckets_rays_from = 64;  // (as triangle::Watertight)
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
 

@@ -4,6 +4,11 @@
 // y by -d_x/d_z and -d_y/d_z. Each vertex is transformed on its own, in one fixed order of
 // operations, so a vertex shared by two primitives lands on the same float point for both
 // (triangle/watertight.hpp, polygon/winding.hpp).
+//
+// The permutation is each lane's own (ray_axis_key's rule). When every lane of a packet
+// has the same one, it is a packet-uniform index; otherwise each component is picked per
+// lane by two selects. Either way a lane gets the same floats as it would alone, so the
+// results do not depend on which rays share a packet.
 #pragma once
 
 #include "polyhit/simd/lanes.hpp"
@@ -13,23 +18,51 @@ namespace polyhit::simd {
 template <class Arch>
 struct ShearedSpace {
   using F = typename lanes<Arch>::F;
+  using M = typename lanes<Arch>::M;
   RayLanes<Arch> ray;
-  int kx, ky, kz;  // the permutation: the packet's rays share one dominant axis and sign
+  bool uniform;    // every lane has the same permutation, (kx, ky, kz)
+  int kx, ky, kz;  // that permutation (uniform only)
+  M x_is0, x_is1, y_is0, y_is1, z_is0, z_is1;  // lane by lane: kx == 0, kx == 1, ... (mixed only)
   F sx, sy, sz;    // shear constants: d_kx/d_kz, d_ky/d_kz and 1/d_kz
 
-  // key: ray_axis_key of the packet's rays
-  static ShearedSpace make(const RayLanes<Arch>& ray, int key) {
-    ShearedSpace s{ray, 0, 0, key / 2, F(0.f), F(0.f), F(0.f)};
-    s.kx = (s.kz + 1) % 3;
-    s.ky = (s.kx + 1) % 3;
-    if (key % 2) {  // d[kz] < 0: swap x and y to keep the winding
-      const int k = s.kx;
-      s.kx = s.ky;
-      s.ky = k;
+  // (the drivers' key is not needed: the permutation comes from each lane's own d)
+  static ShearedSpace make(const RayLanes<Arch>& ray, int /*key*/) {
+    const F ax = abs(ray.d[0]), ay = abs(ray.d[1]), az = abs(ray.d[2]), zero(0.f);
+    // kz: the dominant axis, ties to the later one (ray_axis_key)
+    const M z0 = (ax > ay) & (ax > az);
+    const M z1 = !(ax > ay) & (ay > az);
+    const M z2 = !z0 & !z1;
+    const F dz = select(z0, ray.d[0], select(z1, ray.d[1], ray.d[2]));
+    const M neg = dz < zero;
+    ShearedSpace s{ray, false, 0, 0, 0, M(false), M(false), M(false), M(false), M(false), M(false),
+                   F(0.f), F(0.f), F(0.f)};
+    const bool one_axis = all(z0) || all(z1) || all(z2);
+    if (one_axis && (all(neg) || none(neg))) {
+      s.uniform = true;
+      s.kz = all(z0) ? 0 : (all(z1) ? 1 : 2);
+      s.kx = (s.kz + 1) % 3;
+      s.ky = (s.kx + 1) % 3;
+      if (all(neg)) {  // d[kz] < 0: swap x and y to keep the winding
+        const int k = s.kx;
+        s.kx = s.ky;
+        s.ky = k;
+      }
+      s.sx = ray.d[s.kx] / ray.d[s.kz];
+      s.sy = ray.d[s.ky] / ray.d[s.kz];
+      s.sz = F(1.f) / ray.d[s.kz];
+      return s;
     }
-    s.sx = ray.d[s.kx] / ray.d[s.kz];
-    s.sy = ray.d[s.ky] / ray.d[s.kz];
-    s.sz = F(1.f) / ray.d[s.kz];
+    // (kx, ky) is (kz + 1, kz + 2) mod 3, swapped where d[kz] < 0
+    const M pos = !neg;
+    s.z_is0 = z0, s.z_is1 = z1;
+    s.x_is0 = (z2 & pos) | (z1 & neg);
+    s.x_is1 = (z0 & pos) | (z2 & neg);
+    s.y_is0 = (z1 & pos) | (z2 & neg);
+    s.y_is1 = (z2 & pos) | (z0 & neg);
+    const F dx = pick(s.x_is0, s.x_is1, ray.d), dy = pick(s.y_is0, s.y_is1, ray.d);
+    s.sx = dx / dz;
+    s.sy = dy / dz;
+    s.sz = F(1.f) / dz;
     return s;
   }
 
@@ -37,10 +70,21 @@ struct ShearedSpace {
   // (unscaled; sz z is its sheared depth).
   template <class Component>
   void vertex(Component&& component, F& x, F& y, F& z) const {
-    z = component(kz) - ray.o[kz];
-    x = (component(kx) - ray.o[kx]) - sx * z;
-    y = (component(ky) - ray.o[ky]) - sy * z;
+    if (uniform) {
+      z = component(kz) - ray.o[kz];
+      x = (component(kx) - ray.o[kx]) - sx * z;
+      y = (component(ky) - ray.o[ky]) - sy * z;
+      return;
+    }
+    // the same differences, each picked per lane
+    const V3<F> w{{component(0) - ray.o[0], component(1) - ray.o[1], component(2) - ray.o[2]}};
+    z = pick(z_is0, z_is1, w);
+    x = pick(x_is0, x_is1, w) - sx * z;
+    y = pick(y_is0, y_is1, w) - sy * z;
   }
+
+ private:
+  static F pick(M is0, M is1, const V3<F>& v) { return select(is0, v[0], select(is1, v[1], v[2])); }
 };
 
 }  // namespace polyhit::simd

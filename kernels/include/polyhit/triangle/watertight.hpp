@@ -8,11 +8,14 @@
 // exact signs (simd/exact_edge.hpp) the inside decision is that of the exact
 // arithmetic on those points: no cracks between triangles and no double hits.
 //
-// The driver hands each packet rays of one dominant axis and sign (buckets_rays_by_axis),
-// so the permutation is a packet-uniform index, not a per-lane select.
+// Packets may mix rays of any dominant axis: the sheared space permutes each lane's
+// components (a packet-uniform index where the lanes agree, else per-lane selects), so
+// the drivers need not bucket rays by axis, and a ray's answer does not depend on its
+// packet.
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 #include "polyhit/simd/exact_edge.hpp"
 #include "polyhit/simd/lanes.hpp"
@@ -25,7 +28,10 @@ namespace polyhit::triangle {
 struct Watertight {
   // Stored per triangle: the three vertices.
   enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, field_count };
-  static constexpr bool buckets_rays_by_axis = true;
+  static constexpr bool buckets_rays_by_axis = false;
+  // ... but from this many primitives on, regrouping the rays into uniform packets (once
+  // per ray) costs less than the per-lane selects (per test): README, "Performance"
+  static constexpr std::size_t buckets_rays_from = 64;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
 
@@ -38,7 +44,6 @@ struct Watertight {
   template <class Arch>
   using RayData = simd::ShearedSpace<Arch>;
 
-  // key: simd::ray_axis_key of the packet's rays
   template <class Arch>
   static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int key) {
     return simd::ShearedSpace<Arch>::make(ray, key);

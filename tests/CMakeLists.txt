@@ -221,6 +221,12 @@ if(POLYHIT_LIBFUZZER)
   add_executable(polyhit_libfuzzer libfuzzer/fuzz_target.cpp)
   target_link_libraries(polyhit_libfuzzer PRIVATE polyhit_io)
   target_link_options(polyhit_libfuzzer PRIVATE -fsanitize=fuzzer)
+else()
+  # the same target over the kept corpus, in the ordinary build
+  add_executable(libfuzzer_corpus_replay libfuzzer/fuzz_target.cpp libfuzzer/replay_corpus.cpp)
+  target_link_libraries(libfuzzer_corpus_replay PRIVATE polyhit_io)
+  add_test(NAME libfuzzer_corpus_replay COMMAND libfuzzer_corpus_replay ${CMAKE_CURRENT_SOURCE_DIR}/libfuzzer/corpus)
+  set_tests_properties(libfuzzer_corpus_replay PROPERTIES PASS_REGULAR_EXPRESSION "replayed [0-9]+ inputs")
 endif()
 
 # The same binaries with the ISA forced through the environment; on a CPU without it they

@@ -30,8 +30,8 @@ struct ShearedSpace {
     const F ax = abs(ray.d[0]), ay = abs(ray.d[1]), az = abs(ray.d[2]), zero(0.f);
     // kz: the dominant axis, ties to the later one (ray_axis_key)
     const M z0 = (ax > ay) & (ax > az);
-    const M z1 = !(ax > ay) & (ay > az);
-    const M z2 = !z0 & !z1;
+    const M z1 = (ay > az) & !(ax > ay);
+    const M z2 = !(z0 | z1);
     const F dz = select(z0, ray.d[0], select(z1, ray.d[1], ray.d[2]));
     const M neg = dz < zero;
     ShearedSpace s{ray, false, 0, 0, 0, M(false), M(false), M(false), M(false), M(false), M(false),

@@ -176,5 +176,25 @@ INSTANTIATE_TEST_SUITE_P(EveryTestAndIsa, PolygonCases, ::testing::ValuesIn(all_
   return std::string(to_string(info.param.test)) + "_" + std::string(to_string(info.param.isa));
 });
 
+// The guarantees each test declares (TestTraits, from its method), as the README states them.
+TEST(TestTraits, SayWhatEachTestGuarantees) {
+  for (TriangleTest t : all_triangle_tests) {
+    const TestTraits k = traits(t);
+    EXPECT_TRUE(k.reports_barycentrics) << to_string(t);
+    EXPECT_EQ(k.partitions_shared_edges, t == TriangleTest::watertight || t == TriangleTest::exact) << to_string(t);
+    EXPECT_EQ(k.exact, t == TriangleTest::exact) << to_string(t);
+    EXPECT_FALSE(k.convex_only || k.even_odd_fill) << to_string(t);
+  }
+  for (PolygonTest t : all_polygon_tests) {
+    const TestTraits k = traits(t);
+    const bool convex = t == PolygonTest::halfspace || t == PolygonTest::fan_barycentric;
+    EXPECT_EQ(k.convex_only, convex) << to_string(t);
+    EXPECT_EQ(k.reports_barycentrics, convex || t == PolygonTest::exact) << to_string(t);
+    EXPECT_EQ(k.partitions_shared_edges, t == PolygonTest::winding || t == PolygonTest::exact) << to_string(t);
+    EXPECT_EQ(k.exact, t == PolygonTest::exact) << to_string(t);
+    EXPECT_EQ(k.even_odd_fill, t == PolygonTest::crossing) << to_string(t);
+  }
+}
+
 }  // namespace
 }  // namespace polyhit::testing

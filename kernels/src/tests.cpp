@@ -24,6 +24,26 @@ std::string_view to_string(PolygonTest test) {
   return "?";
 }
 
+namespace {
+template <class M>
+TestTraits traits_of(bool triangle) {
+  TestTraits t;
+  t.reports_barycentrics = triangle || M::reports_fan;  // every triangle test reports u, v
+  if constexpr (requires { M::convex_only; }) t.convex_only = M::convex_only;
+  if constexpr (requires { M::partitions_shared_edges; }) t.partitions_shared_edges = M::partitions_shared_edges;
+  t.exact = exact_order<M>;
+  if constexpr (requires { M::even_odd_fill; }) t.even_odd_fill = M::even_odd_fill;
+  return t;
+}
+}  // namespace
+
+TestTraits traits(TriangleTest test) {
+  return detail::with_method(test, []<class M>() { return traits_of<M>(true); });
+}
+TestTraits traits(PolygonTest test) {
+  return detail::with_method(test, []<class M>() { return traits_of<M>(false); });
+}
+
 template <>
 std::optional<TriangleTest> parse_test<TriangleTest>(std::string_view name) {
   for (TriangleTest t : all_triangle_tests)

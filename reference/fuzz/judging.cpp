@@ -24,13 +24,17 @@ bool Results::same(const Results& o, std::size_t i) const {
 std::vector<TestRef> tests_for(bool polygons, const std::string& which) {
   std::vector<TestRef> out;
   if (!polygons) {
-    for (TriangleTest t : all_triangle_tests)
-      out.push_back({std::string(to_string(t)), false, int(t),
-                     t == TriangleTest::watertight || t == TriangleTest::exact, true, t == TriangleTest::exact});
+    for (TriangleTest t : all_triangle_tests) {
+      const TestTraits k = traits(t);
+      out.push_back({std::string(to_string(t)), false, int(t), k.partitions_shared_edges, k.reports_barycentrics, k.exact,
+                     false});
+    }
   } else {
-    for (PolygonTest t : all_polygon_tests)
-      out.push_back({std::string(to_string(t)), true, int(t), t == PolygonTest::winding || t == PolygonTest::exact,
-                     reports_barycentrics(t), t == PolygonTest::exact});
+    for (PolygonTest t : all_polygon_tests) {
+      const TestTraits k = traits(t);
+      out.push_back({std::string(to_string(t)), true, int(t), k.partitions_shared_edges, k.reports_barycentrics, k.exact,
+                     k.even_odd_fill});
+    }
   }
   if (which != "all") {
     std::erase_if(out, [&](const TestRef& t) { return t.name != which; });

@@ -52,10 +52,11 @@ struct TestRef {
   std::string name;
   bool polygon;
   int id;           // TriangleTest or PolygonTest
-  bool watertight;  // documented to partition shared edges and vertices
+  bool watertight;  // TestTraits::partitions_shared_edges: documented to partition shared edges and vertices
   bool reports_uv;
-  bool exact = false;  // TriangleTest::exact, PolygonTest::exact: judged on every ray, by the oracle with its tie rule
-  bool even_odd() const { return polygon && id == int(PolygonTest::crossing); }
+  bool exact = false;  // TestTraits::exact: judged on every ray, by the oracle with its tie rule
+  bool even_odd_fill = false;  // TestTraits::even_odd_fill
+  bool even_odd() const { return even_odd_fill; }
 };
 std::vector<TestRef> tests_for(bool polygons, const std::string& which);  // "all" or one name
 std::vector<Isa> isas_for(const std::string& which);                      // "all" (this CPU's) or one

@@ -53,12 +53,25 @@ std::optional<TriangleTest> parse_test<TriangleTest>(std::string_view name);
 template <>
 std::optional<PolygonTest> parse_test<PolygonTest>(std::string_view name);
 
+// What a test guarantees, as its method declares it (polyhit/triangle/*.hpp,
+// polyhit/polygon/*.hpp).
+struct TestTraits {
+  bool reports_barycentrics = false;     // u, v (and for polygons fan) are the hit's barycentric
+                                         // combination; the others report u = v = 0
+  bool convex_only = false;              // refuses non-convex polygons when the soup is prepared
+  bool partitions_shared_edges = false;  // a line through a shared edge or vertex of a closed mesh
+                                         // is claimed by exactly one primitive (no crack, no double hit)
+  bool exact = false;                    // every decision that of exact arithmetic on the inputs
+  bool even_odd_fill = false;            // polygons: inside by an odd crossing count, whatever
+                                         // PolygonOptions::fill says (else the fill rule's)
+};
+TestTraits traits(TriangleTest test);
+TestTraits traits(PolygonTest test);
+
 // True for the tests that refuse non-convex polygons when the soup is prepared.
-constexpr bool needs_convex(PolygonTest test) {
-  return test == PolygonTest::halfspace || test == PolygonTest::fan_barycentric;
-}
+inline bool needs_convex(PolygonTest test) { return traits(test).convex_only; }
 // True for the tests that report a barycentric combination (u, v, fan); the others
 // say only whether the ray hits, and report u = v = 0.
-constexpr bool reports_barycentrics(PolygonTest test) { return needs_convex(test) || test == PolygonTest::exact; }
+inline bool reports_barycentrics(PolygonTest test) { return traits(test).reports_barycentrics; }
 
 }  // namespace polyhit

@@ -20,6 +20,7 @@ struct Crossing : simd::PlainRay {
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = true;
   static constexpr bool reports_fan = false;
+  static constexpr bool even_odd_fill = true;  // inside by an odd crossing count
 
   static int pack(const Geometry& g, float* head, float* slots) {
     const float h[box] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};

@@ -19,6 +19,7 @@ struct FanBarycentric : simd::PlainRay {
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = true;
+  static constexpr bool convex_only = true;  // the soup refuses others when this test is prepared
 
   static int pack(const Geometry& g, float* head, float* slots) {
     const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};

@@ -25,6 +25,7 @@ struct Halfspace : simd::PlainRay {
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = true;
   static constexpr bool reports_fan = true;
+  static constexpr bool convex_only = true;  // the soup refuses others when this test is prepared
 
   static int pack(const Geometry& g, float* head, float* slots) {
     const std::size_t n = g.vertices.size();

@@ -30,6 +30,8 @@ struct Winding {
   static constexpr std::size_t buckets_rays_from = 64;  // (as triangle::Watertight)
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
+  // a line through a shared edge or vertex of a closed mesh is claimed exactly once
+  static constexpr bool partitions_shared_edges = true;
 
   static int pack(const Geometry& g, float* head, float* slots) {
     const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2]};

@@ -68,6 +68,8 @@ struct Exact {
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
+  // a line through a shared edge or vertex of a closed mesh is claimed exactly once
+  static constexpr bool partitions_shared_edges = true;
   // The drivers order hits with order_t and finish the closest with refine (see above).
   static constexpr bool exact_order = true;
 

@@ -34,6 +34,8 @@ struct Watertight {
   static constexpr std::size_t buckets_rays_from = 64;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
+  // a line through a shared edge or vertex of a closed mesh is claimed exactly once
+  static constexpr bool partitions_shared_edges = true;
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
     const float values[field_count] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};

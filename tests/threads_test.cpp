@@ -47,36 +47,44 @@ TEST(Threads, ConcurrentQueriesOnOneSoupMatchTheSerialResult) {
   for (int k = 0; k < 8; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
 }
 
+// `threads` threads race to the first use of the blocks and Embree models of `soup`
+// (fresh), each over every test from its own start; every answer must be the soup model's
+// on an already prepared copy, `serial`.
+template <class Soup, class Test, std::size_t N>
+void race_scene_models(const Soup& soup, const Soup& serial, const std::array<Test, N>& tests, const Rays& r,
+                       int threads) {
+  std::vector<Hits> ref;
+  for (Test t : tests) {
+    Hits h(r.size());
+    Options<Test> o;
+    o.test = t, o.model = Model::soup;
+    intersect(serial, r.view(), h.view(), o);
+    ref.push_back(h);
+  }
+  std::vector<std::thread> pool;
+  std::vector<int> failures(std::size_t(threads), 0);
+  for (int k = 0; k < threads; ++k)
+    pool.emplace_back([&, k] {
+      for (std::size_t i = 0; i < N; ++i) {
+        const std::size_t t = (i + std::size_t(k)) % N;
+        Hits h(r.size());
+        Options<Test> o;
+        o.test = tests[t], o.model = k % 2 ? Model::embree : Model::blocks;
+        intersect(soup, r.view(), h.view(), o);
+        failures[std::size_t(k)] += h.prim != ref[t].prim || h.t != ref[t].t || h.u != ref[t].u;
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (int k = 0; k < threads; ++k) EXPECT_EQ(failures[std::size_t(k)], 0) << "thread " << k;
+}
+
 TEST(Threads, ConcurrentFirstUseOfEverySceneModelMatchesTheSerialSoup) {
-  // threads race to build the blocks and the Embree BVH of one fresh soup
   const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
   scenes::Rng rng(32);
   const scenes::RaySet rays = scenes::random_rays(m, 5000, rng);
   const Rays r{rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.tnear, rays.tfar};
-  std::vector<Hits> ref;
-  for (TriangleTest t : all_triangle_tests) {
-    Hits h(r.size());
-    TriangleOptions o;
-    o.test = t, o.model = Model::soup;
-    intersect(TriangleSoup(m.positions, m.indices), r.view(), h.view(), o);
-    ref.push_back(h);
-  }
-  const TriangleSoup soup(m.positions, m.indices);
-  std::vector<std::thread> threads;
-  std::vector<int> failures(6, 0);
-  for (int k = 0; k < 6; ++k)
-    threads.emplace_back([&, k] {
-      for (std::size_t i = 0; i < all_triangle_tests.size(); ++i) {
-        const std::size_t t = (i + std::size_t(k)) % all_triangle_tests.size();
-        Hits h(r.size());
-        TriangleOptions o;
-        o.test = all_triangle_tests[t], o.model = k % 2 ? Model::embree : Model::blocks;
-        intersect(soup, r.view(), h.view(), o);
-        failures[k] += h.prim != ref[t].prim || h.t != ref[t].t || h.u != ref[t].u;
-      }
-    });
-  for (auto& t : threads) t.join();
-  for (int k = 0; k < 6; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
+  race_scene_models(TriangleSoup(m.positions, m.indices), TriangleSoup(m.positions, m.indices), all_triangle_tests, r,
+                    6);
 }
 
 TEST(Threads, ConcurrentFirstUseOfEverySceneModelOnPolygonsMatchesTheSerialSoup) {
@@ -84,31 +92,8 @@ TEST(Threads, ConcurrentFirstUseOfEverySceneModelOnPolygonsMatchesTheSerialSoup)
   const scenes::Mesh m = scenes::random_convex_polygons(300, 3, 8, rng);
   const scenes::RaySet rays = scenes::random_rays(m, 3000, rng);
   const Rays r{rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.tnear, rays.tfar};
-  std::vector<Hits> ref;
-  for (PolygonTest t : all_polygon_tests) {
-    Hits h(r.size());
-    PolygonOptions o;
-    o.test = t, o.model = Model::soup;
-    intersect(PolygonSoup(m.positions, m.offsets, m.indices), r.view(), h.view(), o);
-    ref.push_back(h);
-  }
-  const PolygonSoup soup(m.positions, m.offsets, m.indices);
-  const std::size_t n = all_polygon_tests.size();
-  std::vector<std::thread> threads;
-  std::vector<int> failures(4, 0);
-  for (int k = 0; k < 4; ++k)
-    threads.emplace_back([&, k] {
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t t = (i + std::size_t(k)) % n;
-        Hits h(r.size());
-        PolygonOptions o;
-        o.test = all_polygon_tests[t], o.model = k % 2 ? Model::embree : Model::blocks;
-        intersect(soup, r.view(), h.view(), o);
-        failures[k] += h.prim != ref[t].prim || h.t != ref[t].t || h.u != ref[t].u;
-      }
-    });
-  for (auto& t : threads) t.join();
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(failures[k], 0) << "thread " << k;
+  race_scene_models(PolygonSoup(m.positions, m.offsets, m.indices), PolygonSoup(m.positions, m.offsets, m.indices),
+                    all_polygon_tests, r, 4);
 }
 
 // The first large point-in-mesh query builds the closedness check and the winding grid

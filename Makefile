@@ -1,5 +1,5 @@
 # Thin wrapper over CMake: every target installs missing Debian packages first.
-.PHONY: deps configure build test report sanitize tsan coverage bench clean
+.PHONY: deps configure build test report sanitize tsan coverage bench readme clean
 
 JOBS ?= $(shell nproc)
 
@@ -49,6 +49,11 @@ coverage:
 
 bench: build
 	@bash bench/run.sh
+
+# Rewrites the README's generated tables (bench/readme_tables.py) from the last
+# make bench (build/bench.json) and make report (report/data/bench.json).
+readme:
+	@/usr/bin/python3 bench/readme_tables.py README.md
 
 clean:
 	@rm -rf build build-asan build-fuzz build-tsan build-coverage report

@@ -48,26 +48,33 @@ def one_thread(rows):
         yield p, b
 
 
+def markdown_table(header, lines):
+    """The table as Markdown lines."""
+    return (["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)] +
+            ["| " + " | ".join(c) + " |" for c in lines])
+
+
 def table(header, lines, markdown):
     if markdown:
-        print("| " + " | ".join(header) + " |")
-        print("|" + " --- |" * len(header))
-        for c in lines:
-            print("| " + " | ".join(c) + " |")
+        print("\n".join(markdown_table(header, lines)))
     else:
         print("  ".join(f"{h:>18}" for h in header))
         for c in lines:
             print("  ".join(f"{x:>18}" for x in c))
 
 
-def roofline(rows, markdown):
-    """The roofline/ family: pipes, and tests/s against the plain loop (coherent rays)."""
+def roofline(rows):
+    """The roofline/ family: pipes, and tests/s against the plain loop (coherent rays), as
+    {key: (title, header, lines)}."""
     pipes = {n.split("/")[3]: b["zmm_ops_per_s"] for n, b in rows.items()
              if n.startswith("roofline/pipes/") and "zmm_ops_per_s" in b}
     if not pipes:
-        return
-    print("\n## the core's pace: independent chains of one 16-lane op (G ops/s; cmp_blend counts both)")
-    table(["op", "G ops/s"], [[op, f"{r / 1e9:.2f}"] for op, r in pipes.items()], markdown)
+        return {}
+    names = {"add": "add", "mul": "mul", "fma": "fma", "add_mul": "add and mul, alternating",
+             "cmp_blend": "compare into a mask, then blend (both counted)", "permute": "permute"}
+    order = [op for op in names if op in pipes] + sorted(op for op in pipes if op not in names)
+    out = {"pace": ("the core's pace: independent chains of one 16-lane op (G ops/s)",
+                    ["op", "G ops/s"], [[names.get(op, op), f"{pipes[op] / 1e9:.2f}"] for op in order])}
     cases = [(wl, k) for wl in ("hit-heavy", "miss-heavy") for k in ("16", "256")]
     plain = {c: rate(rows, f"roofline/plain_mt/avx512/{c[0]}/coherent/K:{c[1]}", "tests_per_s") for c in cases}
     best = defaultdict(float)
@@ -77,7 +84,6 @@ def roofline(rows, markdown):
         if len(p) >= 7 and p[5] == "coherent" and p[6].startswith("K:") and "tests_per_s" in b:
             key = (p[1], p[4], p[6][2:])
             best[key] = max(best[key], b["tests_per_s"])
-    print("\n## tests/s against the plain FMA Moller-Trumbore loop (coherent rays; its G tests/s in the header)")
     header = ["test"] + [f"{wl} K={k} ({plain[(wl, k)] / 1e9:.2f} G)" if plain[(wl, k)] else f"{wl} K={k}"
                          for wl, k in cases]
     lines = []
@@ -87,10 +93,12 @@ def roofline(rows, markdown):
             ours, theirs = best.get((t, wl, k)), plain[(wl, k)]
             cells.append(f"{ours / 1e9:.2f} G = {ours / theirs:.2f}x" if ours and theirs else "-")
         lines.append(cells)
-    table(header, lines, markdown)
+    out["plain_mt"] = ("tests/s against the plain FMA Moller-Trumbore loop (coherent rays; its G tests/s in the header)",
+                       header, lines)
+    return out
 
 
-def exact_ratios(rows, markdown):
+def exact_ratios(rows):
     """The exact tests against their float references in the same run (issue targets:
     triangles >= 0.75x moller_trumbore, polygons >= 0.66x crossing on octagons), tests/s,
     each at its fastest ISA and layout."""
@@ -113,15 +121,15 @@ def exact_ratios(rows, markdown):
             if theirs:
                 lines.append([f"{kind} {key[2]} {key[3]} {key[4]}", f"{best[key] / 1e6:.0f}M",
                               f"{theirs / 1e6:.0f}M", f"{best[key] / theirs:.2f}x {ref}"])
-    if lines:
-        print("\n## exact against its float reference (tests/s, fastest ISA and layout each)")
-        table(["case", "exact", "reference", "ratio"], lines, markdown)
+    if not lines:
+        return {}
+    return {"exact": ("exact against its float reference (tests/s, fastest ISA and layout each)",
+                      ["case", "exact", "reference", "ratio"], lines)}
 
 
-def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    markdown = "--markdown" in sys.argv
-    ctx, rows = load(args[0] if args else "build/bench.json")
+def tables(rows):
+    """Every table of the run, as {key: (title, header, lines)}: coherent, incoherent (where the
+    run has such rays), pace, plain_mt (the roofline/ family), exact; and the crossover lines."""
     # best polyhit and best embree per (test, workload, coherence, K), by rays/s
     best = defaultdict(lambda: (0.0, ""))
     embree = defaultdict(lambda: (0.0, ""))
@@ -140,8 +148,7 @@ def main():
             if r > embree[key][0]:
                 embree[key] = (r, api)
     tests = sorted({k[0] for k in best})
-    print(f"# polyhit vs Embree (default mode, fastest API), rays/s ratios; {ctx.get('date', '')}, "
-          f"{ctx.get('num_cpus', '?')} x {ctx.get('mhz_per_cpu', '?')} MHz, best ISA {ctx.get('polyhit_best_isa', '?')}")
+    out = {}
     for coh in ("coherent", "incoherent"):
         if not any(k[1] == coh for k in embree):
             continue  # this run has no such rays (make report benches coherent rays only)
@@ -155,10 +162,9 @@ def main():
                     theirs, api = embree[(wl, coh, f"K:{k}")]
                     cells.append(f"{ours / theirs:.2f}x" if theirs else "-")
             lines.append(cells)
-        print(f"\n## {coh} rays")
-        table(header, lines, markdown)
+        out[coh] = (f"{coh} rays", header, lines)
     # crossover: the smallest K where Embree's fastest API beats every polyhit test
-    print("\n## where Embree's BVH overtakes brute force (coherent rays)")
+    crossover = []
     for wl in ("hit-heavy", "miss-heavy"):
         cross = None
         for k in ("1", "4", "16", "64", "256"):
@@ -167,9 +173,31 @@ def main():
             if theirs > ours:
                 cross = k
                 break
-        print(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
-    roofline(rows, markdown)
-    exact_ratios(rows, markdown)
+        crossover.append(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
+    out.update(roofline(rows))
+    out.update(exact_ratios(rows))
+    return out, crossover
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    markdown = "--markdown" in sys.argv
+    ctx, rows = load(args[0] if args else "build/bench.json")
+    print(f"# polyhit vs Embree (default mode, fastest API), rays/s ratios; {ctx.get('date', '')}, "
+          f"{ctx.get('num_cpus', '?')} x {ctx.get('mhz_per_cpu', '?')} MHz, best ISA {ctx.get('polyhit_best_isa', '?')}")
+    out, crossover = tables(rows)
+    for key in ("coherent", "incoherent"):
+        if key in out:
+            title, header, lines = out[key]
+            print(f"\n## {title}")
+            table(header, lines, markdown)
+    print("\n## where Embree's BVH overtakes brute force (coherent rays)")
+    print("\n".join(crossover))
+    for key in ("pace", "plain_mt", "exact"):
+        if key in out:
+            title, header, lines = out[key]
+            print(f"\n## {title}")
+            table(header, lines, markdown)
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@
 #include "prepared.hpp"
 #include "soup_access.hpp"
 #include "submit.hpp"
+#include "view_ray.hpp"
 
 namespace polyhit {
 
@@ -27,10 +28,7 @@ struct ExactOrder {
   int (*order)(const simd::ScalarRay&, const simd::PrimRecord&, const simd::PrimRecord&) = nullptr;
 
   int operator()(const RayView& r, std::size_t i, std::uint32_t a, std::uint32_t b) const {
-    // order_t reads the line only (o and d), so tnear and tfar need no clamping here
-    const simd::ScalarRay ray{{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]},
-                                        r.tnear[i], r.tfar[i]};
-    return order(ray, prims->record(a), prims->record(b));
+    return order(detail::scalar_ray(r, i), prims->record(a), prims->record(b));
   }
 };
 

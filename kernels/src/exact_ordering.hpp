@@ -20,15 +20,6 @@ using simd::lanes;
 // and v come from Method::refine.
 // (polyhit::exact_order, in polyhit/method.hpp)
 
-// (templates whose arguments do not name the ISA have internal linkage: see simd/lanes.hpp)
-namespace {
-// Ray i of the job as the exact hooks take it (tnear and tfar clamped, as in the lanes).
-inline simd::ScalarRay scalar_ray(const RayView& r, std::size_t i) {
-  return {{r.org_x[i], r.org_y[i], r.org_z[i]}, {r.dir_x[i], r.dir_y[i], r.dir_z[i]}, clamp_tnear(r.tnear[i]),
-          clamp_tfar(r.tfar[i])};
-}
-}  // namespace
-
 namespace {
 // The exact order: whether hit (t_p, bound U_p) on primitive p beats (t_q, U_q) on q, the
 // smaller exact t, ties to the lower prim. The bounds decide where they are apart; else

@@ -6,6 +6,7 @@
 #include "job.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/ray_axis.hpp"
+#include "view_ray.hpp"
 
 namespace polyhit::detail {
 
@@ -57,9 +58,6 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
 
 // (non-template helpers have internal linkage: see simd/lanes.hpp)
 namespace {
-
-inline float clamp_tnear(float t) { return t < -simd::max_float ? -simd::max_float : t; }
-inline float clamp_tfar(float t) { return t > simd::max_float ? simd::max_float : t; }
 
 // Ray i's result, into every array the caller gave.
 inline void write_hit(const HitView& h, std::size_t i, float t, float u, float v, std::uint32_t prim,

@@ -20,6 +20,9 @@ struct BroadcastPrim {
   int count;
   F operator()(int field) const { return F(head[field]); }
   F slot(int i, int field) const { return F(slots[i * slot_floats + field]); }
+  // where the fields are, for the sheared space's per-lane permute (simd/lane_permute.hpp)
+  const float* address(int field) const { return head + field; }
+  const float* slot_address(int i, int field) const { return slots + i * slot_floats + field; }
   int max_count() const { return count; }
   M live(int i) const { return M(i < count); }
 };

@@ -99,7 +99,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
   std::uint32_t pending[pending_max + W];
   std::size_t pending_count = 0;
   const auto on_invalid = miss_writer<AnyHit>(job);
-  const bool bucket = buckets_by_axis<Method>(job.last - job.first);
+  const bool bucket = buckets_by_axis<Method, Arch>(job.last - job.first);
   const auto flush = [&] {
     for_each_packet<W>(r, pending, pending_count, true, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
       RayPacket<Arch> bucket;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "job.hpp"
+#include "polyhit/simd/lane_permute.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/ray_axis.hpp"
 #include "view_ray.hpp"
@@ -125,12 +126,14 @@ struct RayPacket {
 
 // Whether the rays of a call over `prims` primitives go in packets of one ray_axis_key:
 // always for a test that needs it (buckets_rays_by_axis), and from buckets_rays_from
-// primitives on for one that permutes per lane but runs faster on uniform packets (there
-// the regrouping, paid once per ray, costs less than the per-lane selects of every test).
-template <class Method>
+// primitives on for one whose sheared space permutes per lane, on an ISA without a lane
+// permute (there the regrouping, paid once per ray, costs less than the two selects per
+// component of every test; with the permute, the per-lane path is faster at every K).
+template <class Method, class Arch>
 bool buckets_by_axis(std::size_t prims) {
   if constexpr (Method::buckets_rays_by_axis) return true;
-  else if constexpr (requires { Method::buckets_rays_from; }) return prims >= Method::buckets_rays_from;
+  else if constexpr (requires { Method::buckets_rays_from; })
+    return !simd::has_lane_permute<Arch> && prims >= Method::buckets_rays_from;
   else return false;
 }
 

@@ -2,7 +2,8 @@
 //
 // A method is a struct of static members, written once over lanes<Arch> (simd/lanes.hpp):
 //   buckets_rays_by_axis  the drivers hand it packets whose rays share one ray_axis_key
-//   buckets_rays_from     (optional) the same from this many primitives per call on
+//   buckets_rays_from     (optional) the same from this many primitives per call on,
+//                         on ISAs without a lane permute (simd/lane_permute.hpp)
 //   groups_prims_by_axis  pack() returns a per-primitive key that test() is given
 //   reports_fan           test() sets Candidate::fan (polygons: the fan triangle), or
 //                         for the exact-order methods (below), refine does

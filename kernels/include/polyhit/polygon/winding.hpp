@@ -84,7 +84,7 @@ struct Winding {
   static void sheared(const RayData<Arch>& rd, const Fetch& prim, int i, typename simd::lanes<Arch>::F& x,
                       typename simd::lanes<Arch>::F& y) {
     typename simd::lanes<Arch>::F z;
-    rd.vertex([&](int k) { return prim.slot(i, vx + k); }, x, y, z);
+    rd.slot_vertex(prim, i, vx, x, y, z);
   }
 
   // Lane by lane, for straddling edges whose float e is 0: the exact sign decides,

@@ -7,10 +7,13 @@
 //
 // The permutation is each lane's own (ray_axis_key's rule). When every lane of a packet
 // has the same one, it is a packet-uniform index; otherwise each component is picked per
-// lane by two selects. Either way a lane gets the same floats as it would alone, so the
-// results do not depend on which rays share a packet.
+// lane: by one register permute of the vertex's three floats (simd/lane_permute.hpp, on
+// AVX2 and AVX-512, when the fetch can give their address) or by two selects. Either way a
+// lane gets the same floats as it would alone, so the results do not depend on which rays
+// share a packet.
 #pragma once
 
+#include "polyhit/simd/lane_permute.hpp"
 #include "polyhit/simd/lanes.hpp"
 
 namespace polyhit::simd {
@@ -19,11 +22,14 @@ template <class Arch>
 struct ShearedSpace {
   using F = typename lanes<Arch>::F;
   using M = typename lanes<Arch>::M;
+  using I = typename lanes<Arch>::I;
   RayLanes<Arch> ray;
   bool uniform;    // every lane has the same permutation, (kx, ky, kz)
   int kx, ky, kz;  // that permutation (uniform only)
   M x_is0, x_is1, y_is0, y_is1, z_is0, z_is1;  // lane by lane: kx == 0, kx == 1, ... (mixed only)
   F sx, sy, sz;    // shear constants: d_kx/d_kz, d_ky/d_kz and 1/d_kz
+  I ix, iy, iz;    // lane by lane: kx, ky and kz (mixed only, for the permute)
+  V3<F> o_k;       // lane by lane: (o_kx, o_ky, o_kz) (mixed only, for the permute)
 
   // (the drivers' key is not needed: the permutation comes from each lane's own d)
   static ShearedSpace make(const RayLanes<Arch>& ray, int /*key*/) {
@@ -34,8 +40,8 @@ struct ShearedSpace {
     const M z2 = !(z0 | z1);
     const F dz = select(z0, ray.d[0], select(z1, ray.d[1], ray.d[2]));
     const M neg = dz < zero;
-    ShearedSpace s{ray, false, 0, 0, 0, M(false), M(false), M(false), M(false), M(false), M(false),
-                   F(0.f), F(0.f), F(0.f)};
+    const M no(false);
+    ShearedSpace s{ray, false, 0, 0, 0, no, no, no, no, no, no, F(0.f), F(0.f), F(0.f), I(0), I(0), I(0), {}};
     const bool one_axis = all(z0) || all(z1) || all(z2);
     if (one_axis && (all(neg) || none(neg))) {
       s.uniform = true;
@@ -63,7 +69,26 @@ struct ShearedSpace {
     s.sx = dx / dz;
     s.sy = dy / dz;
     s.sz = F(1.f) / dz;
+    if constexpr (has_lane_permute<Arch>) {
+      s.ix = axis_index(s.x_is0, s.x_is1), s.iy = axis_index(s.y_is0, s.y_is1), s.iz = axis_index(z0, z1);
+      s.o_k = {{pick(s.x_is0, s.x_is1, ray.o), pick(s.y_is0, s.y_is1, ray.o), pick(z0, z1, ray.o)}};
+    }
     return s;
+  }
+
+  // The vertex whose components are fields first .. first + 2 of prim, or of its slot i,
+  // sheared (as vertex() below).
+  template <class Fetch>
+  void field_vertex(const Fetch& prim, int first, F& x, F& y, F& z) const {
+    if constexpr (has_lane_permute<Arch> && requires { prim.address(first); })
+      if (!uniform) return permuted(prim.address(first), x, y, z);
+    vertex([&](int k) { return prim(first + k); }, x, y, z);
+  }
+  template <class Fetch>
+  void slot_vertex(const Fetch& prim, int i, int first, F& x, F& y, F& z) const {
+    if constexpr (has_lane_permute<Arch> && requires { prim.slot_address(i, first); })
+      if (!uniform) return permuted(prim.slot_address(i, first), x, y, z);
+    vertex([&](int k) { return prim.slot(i, first + k); }, x, y, z);
   }
 
   // The vertex whose component k is component(k), sheared: x and y, and z = v_kz - o_kz
@@ -85,6 +110,17 @@ struct ShearedSpace {
 
  private:
   static F pick(M is0, M is1, const V3<F>& v) { return select(is0, v[0], select(is1, v[1], v[2])); }
+  static I axis_index(M is0, M is1) { return select_int(is0, I(0), select_int(is1, I(1), I(2))); }
+
+  // The mixed path by permutes: each lane's v_k and o_k, then the same difference as above.
+  void permuted(const float* v, F& x, F& y, F& z) const
+    requires has_lane_permute<Arch>
+  {
+    const F row = load_row3<Arch>(v);
+    z = permute_lanes<Arch>(row, iz) - o_k[2];
+    x = (permute_lanes<Arch>(row, ix) - o_k[0]) - sx * z;
+    y = (permute_lanes<Arch>(row, iy) - o_k[1]) - sy * z;
+  }
 };
 
 }  // namespace polyhit::simd

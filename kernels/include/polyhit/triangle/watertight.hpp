@@ -9,7 +9,8 @@
 // arithmetic on those points: no cracks between triangles and no double hits.
 //
 // Packets may mix rays of any dominant axis: the sheared space permutes each lane's
-// components (a packet-uniform index where the lanes agree, else per-lane selects), so
+// components (a packet-uniform index where the lanes agree, else a per-lane register
+// permute, or selects on SSE4.2), so
 // the drivers need not bucket rays by axis, and a ray's answer does not depend on its
 // packet.
 #pragma once
@@ -29,8 +30,9 @@ struct Watertight {
   // Stored per triangle: the three vertices.
   enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, field_count };
   static constexpr bool buckets_rays_by_axis = false;
-  // ... but from this many primitives on, regrouping the rays into uniform packets (once
-  // per ray) costs less than the per-lane selects (per test): README, "Performance"
+  // ... but from this many primitives on, where the ISA has no lane permute (SSE4.2),
+  // regrouping the rays into uniform packets (once per ray) costs less than the per-lane
+  // selects (per test): README, "Performance"
   static constexpr std::size_t buckets_rays_from = 64;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
@@ -60,7 +62,7 @@ struct Watertight {
 
     // the vertices in the ray's sheared space, and their unscaled z relative to o
     F x[3], y[3], z[3];
-    for (int i = 0; i < 3; ++i) rd.vertex([&](int k) { return prim(ax + 3 * i + k); }, x[i], y[i], z[i]);
+    for (int i = 0; i < 3; ++i) rd.field_vertex(prim, ax + 3 * i, x[i], y[i], z[i]);
     const F &Akz = z[0], &Bkz = z[1], &Ckz = z[2];
 
     // calculate scaled barycentric coordinates: U for edge B->C, V for C->A, W for A->B

@@ -10,6 +10,9 @@ build=${1:-build-coverage}
 out=${2:-report/coverage}
 root=$(pwd)
 mkdir -p "$out"
+# CMake's compiler-identification objects have notes but no data or source (gcov would
+# complain about each); they are not ours
+find "$build" -path '*/CompilerIdCXX/*' -name '*.gcno' -delete
 # one gcov pass over the whole build; the per-tree reports filter it
 gcovr --root "$root" --object-directory "$build" --exclude-unreachable-branches --exclude-throw-branches \
   -j "$(nproc)" --json "$out/all.json" "$build" >/dev/null

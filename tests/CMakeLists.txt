@@ -39,6 +39,8 @@ target_link_libraries(agreement_test PRIVATE polyhit_scenes)
 polyhit_test(watertight_test)
 target_link_libraries(watertight_test PRIVATE polyhit_scenes)
 polyhit_test(fill_rule_test)
+polyhit_test(embree_adapter_test)
+target_link_libraries(embree_adapter_test PRIVATE polyhit_embree)
 polyhit_test(soup_errors_test)
 polyhit_test(weights_test)
 polyhit_test(threads_test)
@@ -266,3 +268,12 @@ endif()
 add_test(NAME fuzz_spot_embree_model
          COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/spot.obj --model embree --rays ${fuzz_rays_spot} --isa all
                  --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spot.repro)
+# polyhit fuzz --replay: three kept reproducers (two triangle, one polygon) rerun through
+# the real driver on every ISA, with the oracle's diagnosis
+add_test(NAME fuzz_replay COMMAND polyhit fuzz --replay ${CMAKE_CURRENT_SOURCE_DIR}/cli/three.repro)
+set_tests_properties(fuzz_replay PROPERTIES PASS_REGULAR_EXPRESSION
+                     "moller_trumbore on scalar, workload hit-heavy: false_miss.*polyhit scalar: miss.*prim 17:.*ours \\(scalar\\): miss.*verdict: inside.*wrong_prim.*polyhit scalar: prim 9.*polygons winding_angle.*polyhit scalar: prim 9.*exact: nonzero miss, even-odd miss.*3 reproducers replayed")
+# polyhit demo: the built-in cube, every test; the first two rays hit faces at t = 1 and 2
+add_test(NAME demo_traces_the_cube COMMAND polyhit demo)
+set_tests_properties(demo_traces_the_cube PROPERTIES PASS_REGULAR_EXPRESSION
+                     "a unit cube, 6 rays.*triangles watertight +#0 +t=1.000 f0 +#3 +t=2.000.*quads +exact +#0 +t=1.000 f1 +#1 +t=2.000 f1")

@@ -77,6 +77,37 @@ TEST_P(IsaIdentity, ConcaveAndSelfIntersectingPolygonsMatchScalarBitForBit) {
     compare(soup, rays, t);
 }
 
+// A ray's answer does not depend on the rays that share its packet: in packets of mixed
+// dominant axes (where the sheared tests permute each lane's components: by register
+// permutes on AVX2 and AVX-512, by selects on SSE4.2) every ray gets the bits it gets in
+// a packet of its own (where the permutation is packet-uniform).
+template <class Soup, class Test>
+void expect_packet_independent(const Soup& soup, const scenes::Mesh& m, Test test, Isa isa) {
+  SCOPED_TRACE(std::string(to_string(test)));
+  const scenes::RaySet rays = aimed_workload(m, 400, 8, 20);
+  const Result together = run(soup, rays, test, isa, false, Layout::ray_packets);
+  Result alone{Hits(rays.size()), std::vector<std::uint8_t>(rays.size())};
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    scenes::RaySet one;
+    one.add(rays.origin(i), rays.direction(i), rays.tnear[i], rays.tfar[i]);
+    const Result r = run(soup, one, test, isa, false, Layout::ray_packets);
+    alone.hits.t[i] = r.hits.t[0], alone.hits.u[i] = r.hits.u[0], alone.hits.v[i] = r.hits.v[0];
+    alone.hits.prim[i] = r.hits.prim[0], alone.hits.fan[i] = r.hits.fan[0], alone.any[i] = r.any[0];
+  }
+  EXPECT_EQ(mismatches(alone, together, rays), 0u);
+}
+
+TEST_P(IsaIdentity, EachRayGetsInAMixedPacketWhatItGetsAlone) {
+  scenes::Rng rng(7);
+  scenes::Mesh tris = scenes::random_triangles(12, rng);
+  tris.append(scenes::grid(2, 2, {-0.5f, -0.5f, 0.1f}, 0.3f, rng));
+  const TriangleSoup triangles(tris.positions, tris.indices);
+  for (TriangleTest t : all_triangle_tests) expect_packet_independent(triangles, tris, t, GetParam());
+  const scenes::Mesh polys = scenes::random_convex_polygons(6, 3, 9, rng);
+  const PolygonSoup polygons(polys.positions, polys.offsets, polys.indices);
+  for (PolygonTest t : all_polygon_tests) expect_packet_independent(polygons, polys, t, GetParam());
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryIsa, IsaIdentity, ::testing::Values(Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 

@@ -63,7 +63,7 @@ TEST(EmbreeAdapter, EveryRayApiGivesTheSameClosestHitsAndAnyHits) {
   }
 }
 
-// Five unit squares stacked along z, and a ray up through all of them.
+// Unit squares (two triangles each) stacked along z at the given heights.
 scenes::Mesh stack(const std::vector<float>& heights) {
   scenes::Mesh m;
   for (float z : heights) {

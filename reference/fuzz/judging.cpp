@@ -23,19 +23,13 @@ bool Results::same(const Results& o, std::size_t i) const {
 
 std::vector<TestRef> tests_for(bool polygons, const std::string& which) {
   std::vector<TestRef> out;
-  if (!polygons) {
-    for (TriangleTest t : all_triangle_tests) {
-      const TestTraits k = traits(t);
-      out.push_back({std::string(to_string(t)), false, int(t), k.partitions_shared_edges, k.reports_barycentrics, k.exact,
-                     false});
-    }
-  } else {
-    for (PolygonTest t : all_polygon_tests) {
-      const TestTraits k = traits(t);
-      out.push_back({std::string(to_string(t)), true, int(t), k.partitions_shared_edges, k.reports_barycentrics, k.exact,
-                     k.even_odd_fill});
-    }
-  }
+  const auto add = [&](auto t) {
+    const TestTraits k = traits(t);
+    out.push_back({std::string(to_string(t)), polygons, int(t), k.partitions_shared_edges, k.reports_barycentrics,
+                   k.exact, k.even_odd_fill});
+  };
+  if (polygons) std::ranges::for_each(all_polygon_tests, add);
+  else std::ranges::for_each(all_triangle_tests, add);
   if (which != "all") {
     std::erase_if(out, [&](const TestRef& t) { return t.name != which; });
     if (out.empty()) throw Error("--test: unknown " + std::string(polygons ? "polygon" : "triangle") + " test '" + which + "'");

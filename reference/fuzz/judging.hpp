@@ -56,7 +56,6 @@ struct TestRef {
   bool reports_uv;
   bool exact = false;  // TestTraits::exact: judged on every ray, by the oracle with its tie rule
   bool even_odd_fill = false;  // TestTraits::even_odd_fill
-  bool even_odd() const { return even_odd_fill; }
 };
 std::vector<TestRef> tests_for(bool polygons, const std::string& which);  // "all" or one name
 std::vector<Isa> isas_for(const std::string& which);                      // "all" (this CPU's) or one
@@ -111,7 +110,7 @@ void count_claims(const Truth& truth, int claims, std::size_t& cracks, std::size
 struct Oracle {
   std::vector<Truth> nonzero, even_odd, perturbed;
   const std::vector<Truth>& for_test(const TestRef& t) const {
-    return t.exact ? perturbed : (t.even_odd() ? even_odd : nonzero);
+    return t.exact ? perturbed : (t.even_odd_fill ? even_odd : nonzero);
   }
 };
 Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& soup, unsigned threads);

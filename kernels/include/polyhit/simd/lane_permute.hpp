@@ -30,7 +30,8 @@ inline typename lanes<Arch>::F load_row3(const float* p) {
 template <class Arch>
   requires has_lane_permute<Arch>
 inline typename lanes<Arch>::F permute_lanes(typename lanes<Arch>::F row, typename lanes<Arch>::I k) {
-  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return _mm512_mask_permutexvar_ps(row, 0xffff, k, row);  // (not the unmasked form: GCC 12 warns on its undefined source)
+  // (the masked form with every lane set: GCC 12 warns on the unmasked form's undefined source)
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return _mm512_mask_permutexvar_ps(row, 0xffff, k, row);
   else return _mm256_permutevar8x32_ps(row, k);
 }
 

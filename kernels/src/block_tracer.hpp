@@ -125,9 +125,7 @@ struct BlockTracer : TracerBase<Method_, Arch> {
       return any;
     } else {
       if (simd::none(improved)) return false;
-      alignas(64) float t[W];
-      simd::store_lanes<Arch>(t, best.t);
-      for (std::size_t j = 0; j < W; ++j) best_t = t[j] < best_t ? t[j] : best_t;
+      best_t = simd::lane_min<Arch>(best.t);
       return true;
     }
   }
@@ -141,6 +139,9 @@ struct BlockTracer : TracerBase<Method_, Arch> {
     if (s.t[j] != s.t[w]) return s.t[j] < s.t[w];
     return s.prim[j] < s.prim[w];
   }
+
+  // The result of ray i when no block was tested.
+  static void write_untested(const Job& job, std::size_t i) { miss_writer<AnyHit>(job)(i); }
 
   // Ray i's result: the smallest (t, prim) over the lanes.
   void write(const Job& job, std::size_t i) const {

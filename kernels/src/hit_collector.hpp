@@ -64,6 +64,7 @@ struct HitCollector : TracerBase<Method_, Arch> {
   }
 
   void write(const Job&, std::size_t) const { sink.end_ray(ray); }
+  static void write_untested(const Job& job, std::size_t i) { job.sink->end_ray(i); }
 };
 
 }  // namespace polyhit::detail

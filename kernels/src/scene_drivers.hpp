@@ -27,7 +27,8 @@
 //    them the models cull by the line alone, and depth decides nothing.
 #pragma once
 
-#include <optional>
+#include <bit>
+#include <new>
 
 #include "block_tracer.hpp"
 #include "hit_collector.hpp"
@@ -131,65 +132,93 @@ typename lanes<Arch>::M first_lanes(std::size_t n) {
   return LanePrims<Arch>::int_less(simd::load_int_lanes<Arch>(iota), I(static_cast<std::int32_t>(n)));
 }
 
+// A ray's tracer, made on the first block it is shown: the kernel's per-ray set-up is
+// wasted on the many rays of a miss-heavy batch that reach none.
+template <class Tracer>
+class LazyTracer {
+ public:
+  using Method = typename Tracer::Method;
+  LazyTracer(const Job& job, std::size_t ray, int key) : job_(job), ray_(ray), key_(key) {}
+  LazyTracer(const LazyTracer&) = delete;
+  LazyTracer& operator=(const LazyTracer&) = delete;
+  ~LazyTracer() {
+    if (tracer_) tracer_->~Tracer();
+  }
+
+  bool done() const { return tracer_ && tracer_->any; }                   // any hit found
+  float best_t() const { return tracer_ ? tracer_->best_t : simd::inf; }  // closest hit so far
+  bool test_block(std::size_t b) {  // true when it gave a hit (any hit) or a closer one
+    if (!tracer_) tracer_ = new (storage_) Tracer(job_, *job_.spatial, ray_, key_);
+    return tracer_->test_block(b);
+  }
+  void write() const {
+    if (tracer_) tracer_->write(job_, ray_);
+    else Tracer::write_untested(job_, ray_);
+  }
+
+ private:
+  const Job& job_;
+  std::size_t ray_;
+  int key_;
+  // (not std::optional, which GCC 12 takes for maybe-uninitialized here)
+  Tracer* tracer_ = nullptr;
+  alignas(Tracer) unsigned char storage_[sizeof(Tracer)];
+};
+
+// The segment a ray's culling searches (DepthRule): [tnear, limit(best_t)].
+template <class Method>
+struct CullSegment {
+  static constexpr bool depth = DepthRule<Method>::prunes;
+  DepthMargin margin;
+  float tnear, tfar;
+  CullSegment(const Job& job, std::size_t i)
+      : margin(depth_margin<Method>(job.rays, i, job.extent)),
+        tnear(depth ? margin.below(clamp_tnear(job.rays.tnear[i])) : -simd::inf),
+        tfar(clamp_tfar(job.rays.tfar[i])) {}
+  float limit(float best_t) const { return depth ? margin.above(best_t < tfar ? best_t : tfar) : simd::inf; }
+};
+
 // ---- Model::blocks: a flat list of block boxes, W at a time ----
 
 template <class Arch, class Tracer>
-void trace_box_list(const Job& job, std::size_t i, Tracer& tracer) {
-  using Method = typename Tracer::Method;
+void trace_box_list(const Job& job, std::size_t i, LazyTracer<Tracer>& tracer) {
   constexpr std::size_t W = lanes<Arch>::width;
   const Blocks& S = *job.spatial;
   const std::size_t n = S.blocks.size();
   const RayBoxes<Arch> boxes(job.rays, i);
-  const DepthMargin margin = depth_margin<Method>(job.rays, i, job.extent);
-  constexpr bool depth = DepthRule<Method>::prunes;
-  const float tnear = depth ? margin.below(clamp_tnear(job.rays.tnear[i])) : -simd::inf;
-  const float tfar = clamp_tfar(job.rays.tfar[i]);
-  for (std::size_t g = 0; g < n && !tracer.any; g += W) {
-    const float thi = depth ? margin.above(tracer.best_t < tfar ? tracer.best_t : tfar) : simd::inf;
-    auto m = boxes.test(S, g, tnear, thi);
+  const CullSegment<typename Tracer::Method> segment(job, i);
+  for (std::size_t g = 0; g < n && !tracer.done(); g += W) {
+    auto m = boxes.test(S, g, segment.tnear, segment.limit(tracer.best_t()));
     if (g + W > n) m = m & first_lanes<Arch>(n - g);
-    if (simd::none(m)) continue;
-    bool bit[W];
-    simd::store_mask_lanes<Arch>(bit, m);
-    for (std::size_t j = 0; j < W && !tracer.any; ++j)
-      if (bit[j]) tracer.test_block(g + j);
+    for (std::uint32_t bits = simd::lane_bits<Arch>(m); bits && !tracer.done(); bits &= bits - 1)
+      tracer.test_block(g + static_cast<std::size_t>(std::countr_zero(bits)));
   }
 }
 
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_blocks(const Job& job) {
   for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-    Tracer tracer(job, *job.spatial, i, key);
+    LazyTracer<Tracer> tracer(job, i, key);
     trace_box_list<Arch>(job, i, tracer);
-    tracer.write(job, i);
+    tracer.write();
   });
 }
 
 // ---- Model::embree: Embree's BVH over the same blocks ----
 
-// The per-ray state Embree's callbacks see. The tracer (the kernel's per-ray set-up) is
-// made on the first leaf only: most rays of a miss-heavy batch never reach one.
+// What Embree's leaf callback sees of a ray.
 template <class Tracer>
 struct EmbreeLeaf {
   using Method = typename Tracer::Method;
-  const Job& job;
-  std::size_t ray;
-  int key;
-  DepthMargin margin;
-  std::optional<Tracer> tracer;
-
-  Tracer& get() {
-    if (!tracer) tracer.emplace(job, *job.spatial, ray, key);
-    return *tracer;
-  }
+  LazyTracer<Tracer>& tracer;
+  const DepthMargin& margin;
 
   static void call(void* state, unsigned block, float& tfar, float shift) {
     auto& self = *static_cast<EmbreeLeaf*>(state);
-    Tracer& t = self.get();
-    if (!t.test_block(block)) return;
+    if (!self.tracer.test_block(block)) return;
     if constexpr (Tracer::any_hit) tfar = -simd::inf;  // Embree's signal: occluded, stop
     else if constexpr (DepthRule<Method>::prunes) {
-      const float limit = self.margin.above(t.best_t) - shift;
+      const float limit = self.margin.above(self.tracer.best_t()) - shift;
       tfar = limit < tfar ? limit : tfar;
     }
   }
@@ -197,25 +226,23 @@ struct EmbreeLeaf {
 
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_embree(const Job& job) {
-  using Method = typename Tracer::Method;
   const RayView& r = job.rays;
   const float origin_limit = bvh_origin_limit * job.extent;
   const bool covers = bvh_covers(*job.bvh);
   for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-    EmbreeLeaf<Tracer> leaf{job, i, key, depth_margin<Method>(r, i, job.extent), std::nullopt};
+    LazyTracer<Tracer> tracer(job, i, key);
     if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit || !covers) {
       // beyond what the BVH's pad covers, or a scene too big for Embree (embree_bvh.hpp)
-      trace_box_list<Arch>(job, i, leaf.get());
+      trace_box_list<Arch>(job, i, tracer);
     } else {
+      const CullSegment<typename Tracer::Method> segment(job, i);
+      EmbreeLeaf<Tracer> leaf{tracer, segment.margin};
       const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
       const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
-      constexpr bool depth = DepthRule<Method>::prunes;
-      bvh_trace(*job.bvh, &EmbreeLeaf<Tracer>::call, &leaf, org, dir,
-                depth ? leaf.margin.below(clamp_tnear(r.tnear[i])) : -simd::inf,
-                depth ? leaf.margin.above(clamp_tfar(r.tfar[i])) : simd::inf, Tracer::any_hit);
+      bvh_trace(*job.bvh, &EmbreeLeaf<Tracer>::call, &leaf, org, dir, segment.tnear, segment.limit(simd::inf),
+                Tracer::any_hit);
     }
-    if (leaf.tracer) leaf.tracer->write(job, i);
-    else miss_writer<Tracer::any_hit>(job)(i);  // no leaf reached
+    tracer.write();
   });
 }
 

@@ -14,6 +14,8 @@
 #include "polyhit/simd/vec3.hpp"
 #include <cassert>  // xsimd_arch.hpp uses assert without including it
 #include <bit>
+#include <immintrin.h>
+#include <type_traits>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -148,6 +150,41 @@ template <class Arch>
 inline void store_mask_lanes(bool* p, typename lanes<Arch>::M m) {
   if constexpr (std::is_same_v<Arch, scalar_arch>) *p = m;
   else m.store_unaligned(p);
+}
+
+// Bit j set where lane j of m is: the drivers walk the set lanes with countr_zero
+// instead of a store to bools and a loop over every lane.
+template <class Arch>
+inline std::uint32_t lane_bits(typename lanes<Arch>::M m) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) return m ? 1u : 0u;
+  else if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return static_cast<__mmask16>(m);
+  else if constexpr (std::is_base_of_v<xsimd::avx, Arch>) return static_cast<std::uint32_t>(_mm256_movemask_ps(m));
+  else return static_cast<std::uint32_t>(_mm_movemask_ps(m));
+}
+
+// The smallest lane of x, by a shuffle tree; for lanes free of NaN (the drivers' best t).
+// Which of -0 and +0 it returns is unspecified, so it serves pruning, never a result.
+template <class Arch>
+inline float lane_min(typename lanes<Arch>::F x) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) {
+    return x;
+  } else if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
+    // folded within the zmm register, by the masked forms with every lane set: GCC 12
+    // warns on the undefined source of the unmasked ones and of the 256-bit casts
+    const auto fold = [](__m512 v, __m512 w) { return _mm512_mask_min_ps(v, 0xffff, v, w); };
+    __m512 m = fold(x, _mm512_mask_shuffle_f32x4(x, 0xffff, x, x, _MM_SHUFFLE(3, 2, 3, 2)));
+    m = fold(m, _mm512_mask_shuffle_f32x4(m, 0xffff, m, m, _MM_SHUFFLE(1, 1, 1, 1)));
+    m = fold(m, _mm512_mask_permute_ps(m, 0xffff, m, _MM_SHUFFLE(1, 0, 3, 2)));
+    m = fold(m, _mm512_mask_permute_ps(m, 0xffff, m, _MM_SHUFFLE(2, 3, 0, 1)));
+    return _mm512_cvtss_f32(m);
+  } else {
+    __m128 m;
+    if constexpr (std::is_base_of_v<xsimd::avx, Arch>) m = _mm_min_ps(_mm256_castps256_ps128(x), _mm256_extractf128_ps(x, 1));
+    else m = x;
+    m = _mm_min_ps(m, _mm_movehl_ps(m, m));
+    m = _mm_min_ss(m, _mm_shuffle_ps(m, m, 1));
+    return _mm_cvtss_f32(m);
+  }
 }
 
 // A ray in lanes.

@@ -80,6 +80,24 @@ DepthMargin depth_margin(const RayView& r, std::size_t i, float extent) {
   return DepthMargin(r, i, extent, DepthRule<Method>::rel, DepthRule<Method>::abs);
 }
 
+// (internal linkage, as the helpers above: its float code is compiled once per ISA, and
+// a weak copy could win the link for another; tests/isa_symbols.cmake checks)
+namespace {
+
+// The segment a ray's culling searches (DepthRule): [tnear, limit(best_t)].
+template <class Method>
+struct CullSegment {
+  static constexpr bool depth = DepthRule<Method>::prunes;
+  DepthMargin margin;
+  float tnear, tfar;
+  CullSegment(const Job& job, std::size_t i)
+      : margin(depth_margin<Method>(job.rays, i, job.extent)),
+        tnear(depth ? margin.below(clamp_tnear(job.rays.tnear[i])) : -simd::inf),
+        tfar(clamp_tfar(job.rays.tfar[i])) {}
+  float limit(float best_t) const { return depth ? margin.above(best_t < tfar ? best_t : tfar) : simd::inf; }
+};
+}  // namespace
+
 // One ray against W block boxes at once (the blocks model's flat list).
 template <class Arch>
 struct RayBoxes {
@@ -163,19 +181,6 @@ class LazyTracer {
   // (not std::optional, which GCC 12 takes for maybe-uninitialized here)
   Tracer* tracer_ = nullptr;
   alignas(Tracer) unsigned char storage_[sizeof(Tracer)];
-};
-
-// The segment a ray's culling searches (DepthRule): [tnear, limit(best_t)].
-template <class Method>
-struct CullSegment {
-  static constexpr bool depth = DepthRule<Method>::prunes;
-  DepthMargin margin;
-  float tnear, tfar;
-  CullSegment(const Job& job, std::size_t i)
-      : margin(depth_margin<Method>(job.rays, i, job.extent)),
-        tnear(depth ? margin.below(clamp_tnear(job.rays.tnear[i])) : -simd::inf),
-        tfar(clamp_tfar(job.rays.tfar[i])) {}
-  float limit(float best_t) const { return depth ? margin.above(best_t < tfar ? best_t : tfar) : simd::inf; }
 };
 
 // ---- Model::blocks: a flat list of block boxes, W at a time ----

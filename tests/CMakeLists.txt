@@ -255,6 +255,14 @@ set_tests_properties(info_scene_spot PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME info_shows_POLYHIT_ISA COMMAND polyhit info)
 set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=sse4_2"
                      PASS_REGULAR_EXPRESSION "best: sse4_2 \\(POLYHIT_ISA=sse4_2\\)")
+# reproducers for the ISA judged, not only for scalar (--isa best once wrote none)
+foreach(isa scalar best)
+  add_test(NAME fuzz_reproducers_${isa}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:polyhit> -DISA=${isa}
+                   -DJSON=${CMAKE_CURRENT_BINARY_DIR}/fuzz_repro_${isa}.json
+                   -DREPRO=${CMAKE_CURRENT_BINARY_DIR}/fuzz_repro_${isa}.repro
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_repro_check.cmake)
+endforeach()
 add_test(NAME fuzz_obj_scene
          COMMAND polyhit fuzz --scene ${CMAKE_CURRENT_SOURCE_DIR}/cli/scene.obj --rays 3000 --isa best
                  --repro ${CMAKE_CURRENT_BINARY_DIR}/fuzz_obj.repro)

@@ -263,9 +263,11 @@ int run(const Args& a) {
             if (r.uv_reported && vo == Verdict::right && oh)
               r.uv_abs_max = std::max({r.uv_abs_max, std::abs(ours.u[i] - tr.u), std::abs(ours.v[i] - tr.v)});
             if (claimed) count_claims(tr, (*claimed)[i], r.cracks, r.double_hits);
+            // every wrong ray of the first ISA judged; of the others, those that differ from it
+            // (the ISAs agree bit for bit, so those would be the same rays again)
             const bool differs = ours.prim[i] != scalar.prim[i] || ours.t[i] != scalar.t[i];
             if ((vo == Verdict::false_hit || vo == Verdict::false_miss || vo == Verdict::wrong_prim) &&
-                (isa == Isa::scalar || differs) && repro.admit(t.name + "/" + wl, tr.clear)) {
+                (isa == isas.front() || differs) && repro.admit(t.name + "/" + wl, tr.clear)) {
               repro.write(a.prims, t.name, r.isa, wl, c.rays, i, c.mesh, tr, ours.prim[i], vo);
             }
           }

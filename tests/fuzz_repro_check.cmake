@@ -1,0 +1,35 @@
+# The fuzz writes a reproducer for every ray the judged ISA gets wrong (near-boundary
+# ones past the first 100 per test and workload are counted as omitted), whichever ISA
+# that is: written + omitted equals the false hits, false misses and wrong prims of the
+# JSON's rows, and the workload is one where there are some.
+#   -DCLI=... -DISA=... -DJSON=... -DREPRO=...
+file(REMOVE ${JSON} ${REPRO})
+execute_process(COMMAND ${CLI} fuzz --workload edge --test all --rays 2000 --isa ${ISA} --json ${JSON} --repro ${REPRO}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "polyhit fuzz exited ${rc}:\n${out}\n${err}")
+endif()
+file(READ ${JSON} j)
+string(JSON n LENGTH "${j}" rows)
+math(EXPR last "${n} - 1")
+set(wrong 0)
+foreach(i RANGE ${last})
+  foreach(field false_hit false_miss wrong_prim)
+    string(JSON v GET "${j}" rows ${i} ours_vs_exact ${field})
+    math(EXPR wrong "${wrong} + ${v}")
+  endforeach()
+endforeach()
+string(JSON written GET "${j}" reproducers written)
+string(JSON omitted GET "${j}" reproducers omitted_near_boundary)
+math(EXPR kept "${written} + ${omitted}")
+if(wrong EQUAL 0)
+  message(FATAL_ERROR "no wrong ray on the edge workload: the check would prove nothing")
+endif()
+if(NOT kept EQUAL wrong)
+  message(FATAL_ERROR "${wrong} wrong rays, but ${written} reproducers written and ${omitted} omitted")
+endif()
+file(STRINGS ${REPRO} headers REGEX "^polyhit-repro ")
+list(LENGTH headers in_file)
+if(NOT in_file EQUAL written)
+  message(FATAL_ERROR "the JSON says ${written} reproducers, the file holds ${in_file}")
+endif()

@@ -155,7 +155,6 @@ typename lanes<Arch>::M first_lanes(std::size_t n) {
 template <class Tracer>
 class LazyTracer {
  public:
-  using Method = typename Tracer::Method;
   LazyTracer(const Job& job, std::size_t ray, int key) : job_(job), ray_(ray), key_(key) {}
   LazyTracer(const LazyTracer&) = delete;
   LazyTracer& operator=(const LazyTracer&) = delete;
@@ -214,16 +213,16 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
 // What Embree's leaf callback sees of a ray.
 template <class Tracer>
 struct EmbreeLeaf {
-  using Method = typename Tracer::Method;
+  using Segment = CullSegment<typename Tracer::Method>;
   LazyTracer<Tracer>& tracer;
-  const DepthMargin& margin;
+  const Segment& segment;
 
   static void call(void* state, unsigned block, float& tfar, float shift) {
     auto& self = *static_cast<EmbreeLeaf*>(state);
     if (!self.tracer.test_block(block)) return;
     if constexpr (Tracer::any_hit) tfar = -simd::inf;  // Embree's signal: occluded, stop
-    else if constexpr (DepthRule<Method>::prunes) {
-      const float limit = self.margin.above(self.tracer.best_t()) - shift;
+    else if constexpr (Segment::depth) {
+      const float limit = self.segment.limit(self.tracer.best_t()) - shift;
       tfar = limit < tfar ? limit : tfar;
     }
   }
@@ -241,7 +240,7 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
       trace_box_list<Arch>(job, i, tracer);
     } else {
       const CullSegment<typename Tracer::Method> segment(job, i);
-      EmbreeLeaf<Tracer> leaf{tracer, segment.margin};
+      EmbreeLeaf<Tracer> leaf{tracer, segment};
       const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
       const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
       bvh_trace(*job.bvh, &EmbreeLeaf<Tracer>::call, &leaf, org, dir, segment.tnear, segment.limit(simd::inf),

@@ -227,15 +227,12 @@ def throughput_vs_k(bench, out, title_tail):
     return crossover
 
 
-MODEL_KS = (1, 16, 256, 4096, 65536, 1000000)
-MODELS = ("soup", "blocks", "embree", "auto")
+MODEL_KS, MODELS = ratios.MODEL_KS, ratios.MODELS
 MODEL_STYLE = {"soup": "tab:blue", "blocks": "tab:orange", "embree": "tab:green", "auto": "tab:purple"}
 
 
 def embree_best_rays(bench, scene, tail="hit-heavy/incoherent"):
-    found = [r for n, r in bench.rays.items()
-             if n.startswith("embree/") and n.endswith(f"/default/{scene}/{tail}")]
-    return max(found) if found else None
+    return ratios.embree_best(bench.rays, scene, tail)[0] or None
 
 
 def models_vs_k(bench, out, title_tail, tail="hit-heavy/incoherent"):

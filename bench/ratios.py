@@ -127,9 +127,61 @@ def exact_ratios(rows):
                       ["case", "exact", "reference", "ratio"], lines)}
 
 
+MODELS = ("soup", "blocks", "embree", "auto")
+MODEL_TESTS = ("watertight", "moller_trumbore", "barycentric", "halfspace")
+MODEL_KS = (1, 16, 256, 4096, 65536, 1000000)
+
+
+def embree_best(rays, scene, tail="hit-heavy/incoherent"):
+    """(rays/s, api) of Embree's fastest API in default mode on a scene (spot, K:<k>), from
+    {name: rays/s}; (0, "") when the run has none."""
+    found = [(r, n.split("/")[1]) for n, r in rays.items()
+             if n.startswith("embree/") and n.endswith(f"/default/{scene}/{tail}")]
+    return max(found, default=(0.0, ""))
+
+
+def models(rows, tail="hit-heavy/incoherent"):
+    """The scene models (model/ family) against Embree's native triangles in default mode,
+    fastest API, M rays/s: on spot per test (models_spot), and on the generated soups per K,
+    watertight / moller_trumbore (models_k)."""
+    rays = {"/".join(p): b["rays_per_s"] for p, b in one_thread(rows) if "rays_per_s" in b}
+
+    def mr(x):  # three significant figures, in M
+        x /= 1e6
+        return "-" if x < 0.01 else f"{x:,.0f}" if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}"
+
+    out = {}
+    emb, api = embree_best(rays, "spot", tail)
+    spot = []
+    for t in MODEL_TESTS:
+        r = {m: rays.get(f"model/{m}/{t}/spot/{tail}", 0.0) for m in MODELS}
+        if not any(r.values()):
+            continue
+        spot.append([f"`{t}`"] + [mr(r[m]) for m in MODELS] +
+                    [mr(emb), f"{r['embree'] / emb:.2f}x" if r["embree"] and emb else "-"])
+    if spot:
+        out["models_spot"] = ("scene models on spot, M rays/s",
+                              ["test"] + list(MODELS) + [f"Embree default, fastest API (`rtcIntersect{api}`)",
+                                                         "embree model / Embree"], spot)
+    per_k = []
+    for k in MODEL_KS:
+        cells = [f"{int(k):,}"]
+        for m in MODELS[:3]:
+            pair = [rays.get(f"model/{m}/{t}/K:{k}/{tail}", 0.0) for t in MODEL_TESTS[:2]]
+            cells.append(" / ".join(mr(x) for x in pair) if any(pair) else "-")
+        cells.append(mr(embree_best(rays, f"K:{k}", tail)[0]))
+        if any(c != "-" for c in cells[1:]):
+            per_k.append(cells)
+    if per_k:
+        out["models_k"] = ("scene models on K generated triangles, M rays/s, watertight / moller_trumbore",
+                           ["K"] + list(MODELS[:3]) + ["Embree default, fastest API"], per_k)
+    return out
+
+
 def tables(rows):
     """Every table of the run, as {key: (title, header, lines)}: coherent, incoherent (where the
-    run has such rays), pace, plain_mt (the roofline/ family), exact; and the crossover lines."""
+    run has such rays), pace, plain_mt (the roofline/ family), exact, models_spot and models_k
+    (the model/ family); and the crossover lines."""
     # best polyhit and best embree per (test, workload, coherence, K), by rays/s
     best = defaultdict(lambda: (0.0, ""))
     embree = defaultdict(lambda: (0.0, ""))
@@ -176,6 +228,7 @@ def tables(rows):
         crossover.append(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
     out.update(roofline(rows))
     out.update(exact_ratios(rows))
+    out.update(models(rows))
     return out, crossover
 
 

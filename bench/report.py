@@ -171,16 +171,14 @@ def main():
         for t, k in charts["model_crossover"].items():
             w(f"- `{t}`: the embree model beats the soup from K = {k}." if k else
               f"- `{t}`: the soup stayed ahead at every K measured.")
-        w("\nOn spot (5,856 triangles, hit-heavy incoherent rays), rays/s:\n")
-        w("| test | soup | blocks | embree | auto | Embree default (fastest API) | embree model / Embree |")
-        w("| --- | --- | --- | --- | --- | --- | --- |")
-        emb = chart.embree_best_rays(bench, "spot")
-        for t in chart.TRI_TESTS:
-            r = {m: bench.rays.get(f"model/{m}/{t}/spot/hit-heavy/incoherent") for m in chart.MODELS}
-            ratio = f"{r['embree'] / emb:.2f}x" if r["embree"] and emb else "-"
-            mr = lambda x: f"{x / 1e6:.2f} M" if x else "-"  # noqa: E731
-            w(f"| `{t}` | " + " | ".join(mr(r[m]) for m in chart.MODELS) + f" | {mr(emb)} | {ratio} |")
-        w("")
+        model_tables = ratios.tables(ratios.load(os.path.join(data, "bench_models.json"))[1])[0]
+        for key, intro in (("models_spot", "On spot (5,856 triangles, hit-heavy incoherent rays), M rays/s:"),
+                           ("models_k", "On K generated triangles (hit-heavy incoherent rays), M rays/s, "
+                                        "`watertight` / `moller_trumbore`:")):
+            if key in model_tables:
+                _, header, lines = model_tables[key]
+                w(f"\n{intro}\n")
+                w("\n".join(ratios.markdown_table(header, lines)) + "\n")
     queries = os.path.join(data, "bench_mesh_queries.json")
     if os.path.exists(queries):
         w(mesh_queries(ratios.load(queries)[1]))

@@ -285,3 +285,11 @@ set_tests_properties(fuzz_replay PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME demo_traces_the_cube COMMAND polyhit demo)
 set_tests_properties(demo_traces_the_cube PROPERTIES PASS_REGULAR_EXPRESSION
                      "a unit cube, 6 rays.*triangles watertight +#0 +t=1.000 f0 +#3 +t=2.000.*quads +exact +#0 +t=1.000 f1 +#1 +t=2.000 f1")
+
+# The README's tables of the runs kept in git (bench/results/) are what those runs give;
+# make readme rewrites them (bench/readme_tables.py).
+add_test(NAME readme_tables_match_committed_runs
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/readme_tables.py --check --committed
+                 ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(readme_tables_match_committed_runs PROPERTIES
+                     PASS_REGULAR_EXPRESSION "readme_tables: [1-9][0-9]* table\\(s\\) checked, 0 differ")

@@ -40,7 +40,8 @@ void for_each_lane_group(const Prepared& P, const Blocks& B, std::size_t b, std:
     if (simd::none(real)) continue;
     // triangles have no slots: no pointer arithmetic on the empty array's null data()
     const float* slots = B.slots.empty() ? nullptr : B.slots.data() + block.slots + sub;
-    const LanePrims<Arch> prim{B.head.data() + block.head + sub, slots, P.slot_floats, block.max_count, counts};
+    const float* head = B.head.data() + b * static_cast<std::size_t>(P.head_floats) * block_lanes + sub;
+    const LanePrims<Arch> prim{head, slots, P.slot_floats, block.max_count, counts};
     if (on_group(pid, real, prim, block.key)) return;
   }
 }

@@ -18,7 +18,8 @@ Blocks make_blocks(const Prepared& P, const std::vector<std::size_t>& order, con
       ++end;
     int max_count = 0;
     for (std::size_t j = i; j < end; ++j) max_count = std::max(max_count, P.count[order[j]]);
-    Blocks::Block block{P.uses_key ? P.key[order[i]] : 0, max_count, out.head.size(), out.slots.size()};
+    const std::size_t head = out.head.size();
+    Blocks::Block block{P.uses_key ? P.key[order[i]] : 0, max_count, out.slots.size()};
     const std::size_t slot_rows = P.slot_floats ? static_cast<std::size_t>(max_count + 1) * P.slot_floats : 0;
     out.head.resize(out.head.size() + static_cast<std::size_t>(P.head_floats) * block_lanes, 0.f);
     out.slots.resize(out.slots.size() + slot_rows * block_lanes, 0.f);
@@ -29,7 +30,7 @@ Blocks make_blocks(const Prepared& P, const std::vector<std::size_t>& order, con
       out.count.push_back(real ? P.count[p] : 0);
       if (!real) continue;
       for (int f = 0; f < P.head_floats; ++f)
-        out.head[block.head + static_cast<std::size_t>(f) * block_lanes + lane] = P.head[p * P.head_floats + f];
+        out.head[head + static_cast<std::size_t>(f) * block_lanes + lane] = P.head[p * P.head_floats + f];
       // slots past this polygon's own n+1 repeat its last slot; live() masks them anyway
       for (int s = 0; s <= max_count && P.slot_floats; ++s) {
         const int src = std::min(s, P.count[p]);

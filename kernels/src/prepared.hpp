@@ -39,10 +39,11 @@ struct Blocks {
   struct Block {
     int key;
     int max_count;           // the longest polygon's vertex count (0 for triangles)
-    std::size_t head;        // offset in `head`: head_floats * 16 floats
     std::size_t slots;       // offset in `slots`: (max_count + 1) * slot_floats * 16 floats
   };
   std::vector<Block> blocks;
+  // head_floats * 16 floats per block, so block b's start is computed from b alone: its
+  // loads need not wait for blocks[b] (a cache miss of its own in a large scene)
   aligned_vector<float> head;
   aligned_vector<float> slots;
   aligned_vector<std::int32_t> prim;   // 16 per block

@@ -165,7 +165,7 @@ def models(rows, tail="hit-heavy/incoherent"):
                                                          "embree model / Embree"], spot)
     per_k = []
     for k in MODEL_KS:
-        cells = [f"{int(k):,}"]
+        cells = [f"{k:,}"]
         for m in MODELS[:3]:
             pair = [rays.get(f"model/{m}/{t}/K:{k}/{tail}", 0.0) for t in MODEL_TESTS[:2]]
             cells.append(" / ".join(mr(x) for x in pair) if any(pair) else "-")

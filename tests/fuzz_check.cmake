@@ -1,7 +1,6 @@
 # A short fuzz against Embree: its exit status, and the JSON it writes.
 #   -DCLI=... -DPRIMS=... -DRAYS=... -DJSON=... -DREPRO=... [-DMODEL=...] [-DSCENE=FILE.obj]
 include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
-file(REMOVE ${JSON})
 set(extra)
 if(DEFINED MODEL)
   list(APPEND extra --model ${MODEL})
@@ -9,12 +8,7 @@ endif()
 if(DEFINED SCENE)
   list(APPEND extra --scene ${SCENE})
 endif()
-execute_process(COMMAND ${CLI} fuzz --prims ${PRIMS} --rays ${RAYS} --isa all --json ${JSON} --repro ${REPRO} ${extra}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "polyhit fuzz exited ${rc}:\n${out}\n${err}")
-endif()
-file(READ ${JSON} j)
+run_cli_json(j fuzz --prims ${PRIMS} --rays ${RAYS} --isa all --json ${JSON} --repro ${REPRO} ${extra})
 string(JSON pass GET "${j}" pass)
 if(NOT pass)
   message(FATAL_ERROR "the JSON says the fuzz failed")

@@ -3,13 +3,9 @@
 # that is: written + omitted equals the false hits, false misses and wrong prims of the
 # JSON's rows, and the workload is one where there are some.
 #   -DCLI=... -DISA=... -DJSON=... -DREPRO=...
-file(REMOVE ${JSON} ${REPRO})
-execute_process(COMMAND ${CLI} fuzz --workload edge --test all --rays 2000 --isa ${ISA} --json ${JSON} --repro ${REPRO}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "polyhit fuzz exited ${rc}:\n${out}\n${err}")
-endif()
-file(READ ${JSON} j)
+include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
+file(REMOVE ${REPRO})
+run_cli_json(j fuzz --workload edge --test all --rays 2000 --isa ${ISA} --json ${JSON} --repro ${REPRO})
 string(JSON n LENGTH "${j}" rows)
 math(EXPR last "${n} - 1")
 set(wrong 0)

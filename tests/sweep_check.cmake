@@ -1,13 +1,7 @@
 # A short sweep: the stability guarantees the README states, read from its JSON.
 #   -DCLI=... -DSWEEP=... -DRAYS=... -DJSON=...
 include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
-file(REMOVE ${JSON})
-execute_process(COMMAND ${CLI} sweep --sweep ${SWEEP} --rays ${RAYS} --isa all --check --json ${JSON}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "polyhit sweep --check exited ${rc}:\n${out}\n${err}")
-endif()
-file(READ ${JSON} j)
+run_cli_json(j sweep --sweep ${SWEEP} --rays ${RAYS} --isa all --check --json ${JSON})
 string(JSON n LENGTH "${j}" records)
 if(n LESS 20)
   message(FATAL_ERROR "only ${n} records")

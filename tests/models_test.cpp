@@ -6,9 +6,12 @@
 // behind a surface.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
+#include "support/grazing.hpp"
 #include "support/identity.hpp"
 
 namespace polyhit::testing {
@@ -119,6 +122,62 @@ TEST(Models, GrazingRaysOverAGridMatchTheSoup) {
   const TriangleSoup soup(m.positions, m.indices);
   scenes::RaySet rays;
   for (float grazing : {1e-2f, 1e-4f, 1e-6f, 1e-8f}) rays.append(grazing_rays(m, grazing, scaled(4000), 6));
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
+// Moller-Trumbore's near-grazing band (2^-16 to 2^-10 rad), where its t errs most:
+// clusters of 16 small triangles (a block each), and rays that graze one of them and
+// whose segment starts just past its cluster, or ends just before it, by 1.2 to 3 times
+// the models' depth margin, so the models cull that block by depth. (The margin's bound
+// is checked directly by triangle_cases_test's GrazingDepth; here the answers are.)
+TEST(Models, RaysGrazingTrianglesInMollerTrumboresBandMatchTheSoup) {
+  scenes::Rng rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto jitter = [&](double r) { return r * (2.0 * unit(rng) - 1.0); };
+  scenes::Mesh m;
+  constexpr int clusters_per_axis = 5, per_cluster = 16;
+  for (int cx = 0; cx < clusters_per_axis; ++cx)
+    for (int cy = 0; cy < clusters_per_axis; ++cy)
+      for (int cz = 0; cz < clusters_per_axis; ++cz) {
+        const D3 c{-0.8 + 0.4 * cx + jitter(0.1), -0.8 + 0.4 * cy + jitter(0.1), -0.8 + 0.4 * cz + jitter(0.1)};
+        for (int f = 0; f < per_cluster; ++f) {
+          const auto base = static_cast<std::uint32_t>(m.positions.size());
+          for (int v = 0; v < 3; ++v)
+            m.positions.push_back({static_cast<float>(c[0] + jitter(5e-3)), static_cast<float>(c[1] + jitter(5e-3)),
+                                   static_cast<float>(c[2] + jitter(5e-3))});
+          m.add_face({base, base + 1, base + 2});
+        }
+      }
+  const TriangleSoup soup(m.positions, m.indices);
+  const auto at = [&](std::uint32_t i) { return d3(m.positions[i]); };
+  scenes::RaySet rays;
+  const std::size_t n = scaled(40000), tris = m.indices.size() / 3;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t f = static_cast<std::size_t>(unit(rng) * static_cast<double>(tris)) % tris;
+    const D3 v[3] = {at(m.indices[3 * f]), at(m.indices[3 * f + 1]), at(m.indices[3 * f + 2])};
+    double r1 = unit(rng), r2 = unit(rng);
+    if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
+    // mostly near the guard, where the error is largest
+    const double theta = std::exp2(-16.0 + (i % 2 ? 2.0 : 9.0) * unit(rng)), phi = 6.283185307179586 * unit(rng);
+    const double side = unit(rng) < 0.5 ? -1.0 : 1.0, back = 1.0 + 2.0 * unit(rng);
+    const auto [o, d] = grazing_ray(v, r1, r2, theta, phi, side, back);
+    const float oc[3] = {o.x, o.y, o.z}, dc[3] = {d.x, d.y, d.z};
+    // where the line crosses the cluster's box
+    double enter = -HUGE_VAL, leave = HUGE_VAL;
+    const std::size_t first = f / per_cluster * per_cluster;
+    for (int k = 0; k < 3; ++k) {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (std::size_t v = 3 * first; v < 3 * (first + per_cluster); ++v)
+        lo = std::min(lo, at(m.indices[v])[k]), hi = std::max(hi, at(m.indices[v])[k]);
+      const double t0 = (lo - oc[k]) / dc[k], t1 = (hi - oc[k]) / dc[k];
+      enter = std::max(enter, std::min(t0, t1)), leave = std::min(leave, std::max(t0, t1));
+    }
+    const double margin = 0x1p-8 * (back + std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)}) + 1.0) /
+                          std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+    const double beyond = (1.2 + 1.8 * unit(rng)) * margin;
+    if (i % 4 < 2) rays.add(o, d, static_cast<float>(leave + beyond));
+    else rays.add(o, d, 0.f, static_cast<float>(enter - beyond));
+  }
   for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
 }
 

@@ -4,10 +4,14 @@
 // A ray from (x, y, 1) along -z meets it at t = 1 with u = x, v = y (front face).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <random>
 #include <optional>
 #include <string>
 
+#include "support/grazing.hpp"
 #include "support/rays.hpp"
 
 namespace polyhit::testing {
@@ -192,6 +196,56 @@ TEST(MollerTrumboreGrazing, MissesBelowTheGuardAndHitsAboveIt) {
     const Hits h = trace(soup, rays, TriangleTest::moller_trumbore);
     EXPECT_EQ(h.hit(0), angle > 1e-4f) << "angle " << angle;
   }
+}
+
+// What the scene models' depth pruning rests on (kernels/src/scene_drivers.hpp): however
+// grazing the ray, the point o + t d of a hit lies in the triangle's box (padded by 2^-16
+// of the coordinates' size), or, for moller_trumbore above its near-grazing band, t is
+// within 2^-12 (|t| + (|o| + R)/|d|) of the exact meeting point. Tiny triangles, so that
+// t's error at grazing incidence (up to ~1% of t for Moller-Trumbore near its guard) would
+// carry the point far out of the box.
+TEST(GrazingDepth, AHitsPointStaysInTheTrianglesBox) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto max_abs = [](D3 v) { return std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])}); };
+  for (TriangleTest test : {TriangleTest::watertight, TriangleTest::moller_trumbore})
+    for (Isa isa : {Isa::scalar, Isa::best}) {
+      SCOPED_TRACE(std::string(to_string(test)) + " " + std::string(to_string(isa)));
+      std::size_t hits = 0, failures = 0;
+      for (int i = 0; i < 4000; ++i) {
+        const D3 c{2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1};
+        std::vector<Vec3> tri(3);
+        D3 v[3];
+        for (int k = 0; k < 3; ++k) {
+          tri[k] = {static_cast<float>(c[0] + 1e-4 * (2 * unit(rng) - 1)), static_cast<float>(c[1] + 1e-4 * (2 * unit(rng) - 1)),
+                    static_cast<float>(c[2] + 1e-4 * (2 * unit(rng) - 1))};
+          v[k] = {tri[k].x, tri[k].y, tri[k].z};
+        }
+        // log-uniform from below the guard to well above the band
+        const double theta = std::exp2(-17.0 + 12.0 * unit(rng)), phi = 6.283185307179586 * unit(rng);
+        const double side = unit(rng) < 0.5 ? -1.0 : 1.0, back = 1.0 + 2.0 * unit(rng);
+        const auto [o, d] = grazing_ray(v, 0.3, 0.3, theta, phi, side, back);
+        Rays rays;
+        rays.add(o, d);
+        const Hits h = trace(make_triangles(tri), rays, test, isa);
+        if (!h.hit(0)) continue;
+        ++hits;
+        const D3 od = d3(o), dd = d3(d), g = cross3(sub3(v[1], v[0]), sub3(v[2], v[0]));
+        const double t = h.t[0], size = std::max({max_abs(v[0]), max_abs(v[1]), max_abs(v[2]), max_abs(od)});
+        bool in_box = true;
+        for (int k = 0; k < 3; ++k) {
+          const double p = od[k] + t * dd[k], pad = 0x1p-16 * (size + std::fabs(t) * max_abs(dd));
+          in_box = in_box && p >= std::min({v[0][k], v[1][k], v[2][k]}) - pad &&
+                   p <= std::max({v[0][k], v[1][k], v[2][k]}) + pad;
+        }
+        const double exact_t = dot3(g, sub3(v[0], od)) / dot3(g, dd);
+        const bool near_exact = test == TriangleTest::moller_trumbore &&
+                                std::fabs(t - exact_t) <= 0x1p-12 * (std::fabs(t) + (max_abs(od) + size) / max_abs(dd));
+        if (!in_box && !near_exact && ++failures <= 5)
+          ADD_FAILURE() << "theta 2^" << std::log2(theta) << ": t " << t << ", exact " << exact_t;
+      }
+      EXPECT_GT(hits, 1000u);
+    }
 }
 
 }  // namespace

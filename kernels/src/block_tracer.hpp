@@ -3,6 +3,7 @@
 // by the per-ISA translation units.
 #pragma once
 
+#include <bit>
 #include <limits>
 #include <utility>
 
@@ -131,14 +132,13 @@ struct BlockTracer : TracerBase<Method_, Arch> {
     }
   }
 
-  // Whether lane j's hit beats lane w's: the smaller t (exactly, for exact_order), ties
-  // to the lower prim.
-  bool closer_lane(const typename Best<Arch>::Spilled& s, std::size_t j, std::size_t w) const {
-    if constexpr (exact_order<Method>)  // U holds the bound on |t~ - t|
-      return exact_beats<Method>(scalar_ray(this->rays, this->ray), P, s.prim[j], s.t[j], s.U[j], s.prim[w],
-                                 s.t[w], s.U[w]);
-    if (s.t[j] != s.t[w]) return s.t[j] < s.t[w];
-    return s.prim[j] < s.prim[w];
+  // Whether lane j's hit beats lane w's for an exact_order method: the smaller exact t,
+  // ties to the lower prim (U holds the bound on |t~ - t|).
+  bool closer_lane(const typename Best<Arch>::Spilled& s, std::size_t j, std::size_t w) const
+    requires exact_order<Method>
+  {
+    return exact_beats<Method>(scalar_ray(this->rays, this->ray), P, s.prim[j], s.t[j], s.U[j], s.prim[w], s.t[w],
+                               s.U[w]);
   }
 
   // The result of ray i when no block was tested.
@@ -153,8 +153,18 @@ struct BlockTracer : TracerBase<Method_, Arch> {
     } else {
       const auto s = best.spill();
       std::size_t w = W;
-      for (std::size_t j = 0; j < W; ++j)
-        if (s.prim[j] >= 0 && (w == W || closer_lane(s, j, w))) w = j;
+      if constexpr (exact_order<Method>) {
+        for (std::size_t j = 0; j < W; ++j)
+          if (s.prim[j] >= 0 && (w == W || closer_lane(s, j, w))) w = j;
+      } else {
+        // only the lanes at the smallest t can win (a lane's t is finite only if it hit),
+        // and most often there is one: walk their bits, not all W lanes
+        using F = typename Base::F;
+        for (std::uint32_t bits = simd::lane_bits<Arch>(best.t == F(best_t)); bits; bits &= bits - 1) {
+          const auto j = static_cast<std::size_t>(std::countr_zero(bits));
+          if (w == W || s.prim[j] < s.prim[w]) w = j;
+        }
+      }
       // some lane hit, so w < W
       float t = s.t[w], u, v;
       std::int32_t fan = s.fan[w];

@@ -17,11 +17,14 @@
 //    watertight: rel 2^-10, abs 2^-16. Its t is a convex combination of its vertices'
 //      depths along the ray (the three edge functions share a sign), each within a few
 //      ulps of exact, so it stays in the block's depth range however grazing the ray.
-//    moller_trumbore: rel = abs = 2^-4. t = T/den with T = C.G, den = d.G; to first
+//    moller_trumbore: rel = abs = 2^-8. t = T/den with T = C.G, den = d.G; to first
 //      order |dt| <= g4 (|C| + |t| |d|) |G|_1 / |den| (g4 = 4u/(1-4u), C = v0 - o
-//      rounded), and the grazing guard keeps |den| > 2^-16 |d|_1 |G|_1, so
-//      |dt| <= 2^-6 (|t| + (|o| + R)/|d|); the stored G tilts the plane by ~4u, which
-//      moves the meeting point by at most 2^-6 R/|d| more. The margin doubles the sum.
+//      rounded). Above its near-grazing band, |den| > 2^-10 |d|_1 |G|_1, so
+//      |dt| <= 2^-12 (|t| + (|o| + R)/|d|); the stored G tilts the plane by ~4u, which
+//      moves the meeting point by at most 2^-12 R/|d| more. Within the band (down to the
+//      grazing guard, 2^-16) t is clamped to the triangle's box (clamp_to_box), so it
+//      stays in the block's depth range, as watertight's does. The margin is 8 times the
+//      sum.
 //    The other tests compute t as a plane distance with no such guard, which at
 //    grazing incidence (below ~10^-4 degrees) is noise several times t itself: for
 //    them the models cull by the line alone, and depth decides nothing.
@@ -73,7 +76,7 @@ struct DepthRule<triangle::Watertight> {
 template <>
 struct DepthRule<triangle::MollerTrumbore> {
   static constexpr bool prunes = true;
-  static constexpr float rel = 0x1p-4f, abs = 0x1p-4f;
+  static constexpr float rel = 0x1p-8f, abs = 0x1p-8f;
 };
 template <class Method>
 DepthMargin depth_margin(const RayView& r, std::size_t i, float extent) {

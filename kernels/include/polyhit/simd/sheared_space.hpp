@@ -41,7 +41,15 @@ struct ShearedSpace {
     const F dz = select(z0, ray.d[0], select(z1, ray.d[1], ray.d[2]));
     const M neg = dz < zero;
     const M no(false);
-    ShearedSpace s{ray, false, 0, 0, 0, no, no, no, no, no, no, F(0.f), F(0.f), F(0.f), I(0), I(0), I(0), {}};
+    // Member by member, not an aggregate: that zero-fills the whole object first (a
+    // rep stos of ~1 KB on AVX-512, paid per ray by the blocks and embree models), and
+    // the permute's indices and origin are set on the mixed path only.
+    ShearedSpace s;
+    s.ray = ray;
+    s.uniform = false;
+    s.kx = s.ky = s.kz = 0;
+    s.x_is0 = s.x_is1 = s.y_is0 = s.y_is1 = s.z_is0 = s.z_is1 = no;
+    if constexpr (!has_lane_permute<Arch>) s.ix = s.iy = s.iz = I(0), s.o_k = {{F(0.f), F(0.f), F(0.f)}};
     const bool one_axis = all(z0) || all(z1) || all(z2);
     if (one_axis && (all(neg) || none(neg))) {
       s.uniform = true;

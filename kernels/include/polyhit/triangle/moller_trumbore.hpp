@@ -69,13 +69,26 @@ struct MollerTrumbore {
     // U, V and den are all rounding noise, and the test would accept coplanar triangles
     // anywhere along the line, with a t that is noise too. It misses there instead, so
     // that its answers do not depend on which primitives a scene model culls.
-    valid = valid & (abs_den > rd.d_l1 * prim(g_guard));
+    const F guard = rd.d_l1 * prim(g_guard);
+    valid = valid & (abs_den > guard);
     // d . G > 0 is a front face (d . n < 0 with n = (v1-v0) x (v2-v0) = -G).
     if constexpr (Cull) valid = valid & (den > F(0.f));
 
+    F t = simd::xorsign(simd::dot(c, g), den) / abs_den;
+    // Near-grazing band, 2^-16 to 2^-10 rad (a factor 2^6 of the guard, exact): t may err
+    // by up to ~2^-6 (|t| + (|o| + R)/|d|) there, so it is held to the triangle's own box
+    // (clamp_to_box). Above the band it errs by at most ~2^-12 of that, which is what
+    // lets the scene models prune by depth (scene_drivers.hpp). A wider band would allow
+    // a smaller margin, but more packets would enter it; this check costs the ray-packet
+    // loop about 12% (README, "Depth").
+    const auto band = valid & (abs_den <= guard * F(0x1p6f));
+    if (simd::any(band)) {
+      const HeldDepth<Arch> held = clamp_to_box<Arch>(band, r, prim, t);
+      t = held.t;
+      valid = valid & held.keep;
+    }
+
     // perform depth test (the comparisons are false for NaN)
-    const F T = simd::xorsign(simd::dot(c, g), den);
-    const F t = T / abs_den;
     valid = valid & (t >= r.tnear) & (t <= r.tfar);
 
     hit.t = t;
@@ -83,6 +96,57 @@ struct MollerTrumbore {
     hit.V = V;
     hit.den = abs_den;
     return valid;
+  }
+
+  // For the lanes in `band`: t clamped into the depth range over which the line crosses
+  // the triangle's box, and a miss where it does not cross it (so no true hit is lost).
+  // The box is the reconstructed vertices' bounds (v1 = v0 - E1, v2 = v0 + E2, each within
+  // an ulp of |v|) padded by 2^-20 of its largest |coordinate|, and each slab's t is
+  // widened by 2^-20 relatively, beyond its rounding (one subtraction, one division). So
+  // t stays within the box, as the true meeting point does: a scene model that culls a
+  // block by depth culls no hit the soup would take. Only +, -, / and compares: the same
+  // bits on every ISA. Rare, so kept out of the loop.
+  // (by value, not by reference: an escaping t and valid would be stored to memory on
+  // every iteration of the hot loop, for the rare call's sake)
+  template <class Arch>
+  struct HeldDepth {
+    typename simd::lanes<Arch>::F t;
+    typename simd::lanes<Arch>::M keep;  // false: a band lane whose line misses the box
+  };
+  template <class Arch, class Fetch>
+  [[gnu::noinline]] static HeldDepth<Arch> clamp_to_box(typename simd::lanes<Arch>::M band,
+                                                        const simd::RayLanes<Arch>& r, const Fetch& prim,
+                                                        typename simd::lanes<Arch>::F t) {
+    using F = typename simd::lanes<Arch>::F;
+    using M = typename simd::lanes<Arch>::M;
+    const simd::V3<F> v0 = simd::fields3(prim, v0x);
+    const simd::V3<F> v1 = v0 - simd::fields3(prim, e1x), v2 = v0 + simd::fields3(prim, e2x);
+    const auto min3 = [](F a, F b, F c) { a = simd::select(b < a, b, a); return simd::select(c < a, c, a); };
+    const auto max3 = [](F a, F b, F c) { a = simd::select(b > a, b, a); return simd::select(c > a, c, a); };
+    F lo[3], hi[3], size(0.f);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = min3(v0[a], v1[a], v2[a]), hi[a] = max3(v0[a], v1[a], v2[a]);
+      size = max3(size, simd::abs(lo[a]), simd::abs(hi[a]));
+    }
+    const F pad = size * F(0x1p-20f), zero(0.f), down(1.f - 0x1p-20f), up(1.f + 0x1p-20f);
+    F enter(-simd::inf), leave(simd::inf);
+    M crosses = band;
+    for (int a = 0; a < 3; ++a) {
+      const F l = lo[a] - pad, h = hi[a] + pad;
+      // a zero component: the slab holds the whole line, or none of it
+      const M sloped = r.d[a] != zero;
+      crosses = crosses & (sloped | ((l <= r.o[a]) & (r.o[a] <= h)));
+      const F t0 = (l - r.o[a]) / r.d[a], t1 = (h - r.o[a]) / r.d[a];
+      const M ascending = t0 < t1;
+      F near = simd::select(ascending, t0, t1), far = simd::select(ascending, t1, t0);
+      near = near * simd::select(near > zero, down, up), far = far * simd::select(far > zero, up, down);
+      enter = simd::select(sloped & (near > enter), near, enter);
+      leave = simd::select(sloped & (far < leave), far, leave);
+    }
+    crosses = crosses & (enter <= leave);
+    const F held = simd::select(t < enter, enter, simd::select(t > leave, leave, t));
+    const M keep = crosses | !band;
+    return {simd::select(crosses, held, t), keep};
   }
 };
 

@@ -82,7 +82,7 @@ struct MollerTrumbore {
     // a smaller margin, but more packets would enter it; this check costs the ray-packet
     // loop about 12% (README, "Depth").
     const auto band = valid & (abs_den <= guard * F(0x1p6f));
-    if (simd::any(band)) {
+    if (simd::any(band)) [[unlikely]] {
       const HeldDepth<Arch> held = clamp_to_box<Arch>(band, r, prim, t);
       t = held.t;
       valid = valid & held.keep;

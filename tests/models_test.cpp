@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <string>
 
@@ -139,7 +138,7 @@ TEST(Models, RaysGrazingTrianglesInMollerTrumboresBandMatchTheSoup) {
   for (int cx = 0; cx < clusters_per_axis; ++cx)
     for (int cy = 0; cy < clusters_per_axis; ++cy)
       for (int cz = 0; cz < clusters_per_axis; ++cz) {
-        const D3 c{-0.8 + 0.4 * cx + jitter(0.1), -0.8 + 0.4 * cy + jitter(0.1), -0.8 + 0.4 * cz + jitter(0.1)};
+        const D3 c{{-0.8 + 0.4 * cx + jitter(0.1), -0.8 + 0.4 * cy + jitter(0.1), -0.8 + 0.4 * cz + jitter(0.1)}};
         for (int f = 0; f < per_cluster; ++f) {
           const auto base = static_cast<std::uint32_t>(m.positions.size());
           for (int v = 0; v < 3; ++v)
@@ -149,7 +148,16 @@ TEST(Models, RaysGrazingTrianglesInMollerTrumboresBandMatchTheSoup) {
         }
       }
   const TriangleSoup soup(m.positions, m.indices);
-  const auto at = [&](std::uint32_t i) { return d3(m.positions[i]); };
+  const auto at = [&](std::uint32_t i) { return simd::v3d(m.positions[i]); };
+  // each cluster's box
+  std::vector<D3> lo(m.positions.size() / 3 / per_cluster, D3{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}),
+      hi(lo.size(), D3{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}});
+  for (std::size_t v = 0; v < m.indices.size(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t cluster = v / 3 / per_cluster;
+      lo[cluster][k] = std::min(lo[cluster][k], at(m.indices[v])[k]);
+      hi[cluster][k] = std::max(hi[cluster][k], at(m.indices[v])[k]);
+    }
   scenes::RaySet rays;
   const std::size_t n = scaled(40000), tris = m.indices.size() / 3;
   for (std::size_t i = 0; i < n; ++i) {
@@ -164,12 +172,9 @@ TEST(Models, RaysGrazingTrianglesInMollerTrumboresBandMatchTheSoup) {
     const float oc[3] = {o.x, o.y, o.z}, dc[3] = {d.x, d.y, d.z};
     // where the line crosses the cluster's box
     double enter = -HUGE_VAL, leave = HUGE_VAL;
-    const std::size_t first = f / per_cluster * per_cluster;
+    const std::size_t cluster = f / per_cluster;
     for (int k = 0; k < 3; ++k) {
-      double lo = HUGE_VAL, hi = -HUGE_VAL;
-      for (std::size_t v = 3 * first; v < 3 * (first + per_cluster); ++v)
-        lo = std::min(lo, at(m.indices[v])[k]), hi = std::max(hi, at(m.indices[v])[k]);
-      const double t0 = (lo - oc[k]) / dc[k], t1 = (hi - oc[k]) / dc[k];
+      const double t0 = (lo[cluster][k] - oc[k]) / dc[k], t1 = (hi[cluster][k] - oc[k]) / dc[k];
       enter = std::max(enter, std::min(t0, t1)), leave = std::min(leave, std::max(t0, t1));
     }
     const double margin = 0x1p-8 * (back + std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)}) + 1.0) /

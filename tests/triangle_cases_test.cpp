@@ -5,10 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <random>
 #include <optional>
+#include <random>
 #include <string>
 
 #include "support/grazing.hpp"
@@ -213,13 +212,13 @@ TEST(GrazingDepth, AHitsPointStaysInTheTrianglesBox) {
       SCOPED_TRACE(std::string(to_string(test)) + " " + std::string(to_string(isa)));
       std::size_t hits = 0, failures = 0;
       for (int i = 0; i < 4000; ++i) {
-        const D3 c{2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1};
+        const D3 c{{2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1}};
         std::vector<Vec3> tri(3);
         D3 v[3];
         for (int k = 0; k < 3; ++k) {
           tri[k] = {static_cast<float>(c[0] + 1e-4 * (2 * unit(rng) - 1)), static_cast<float>(c[1] + 1e-4 * (2 * unit(rng) - 1)),
                     static_cast<float>(c[2] + 1e-4 * (2 * unit(rng) - 1))};
-          v[k] = {tri[k].x, tri[k].y, tri[k].z};
+          v[k] = simd::v3d(tri[k]);
         }
         // log-uniform from below the guard to well above the band
         const double theta = std::exp2(-17.0 + 12.0 * unit(rng)), phi = 6.283185307179586 * unit(rng);
@@ -230,7 +229,7 @@ TEST(GrazingDepth, AHitsPointStaysInTheTrianglesBox) {
         const Hits h = trace(make_triangles(tri), rays, test, isa);
         if (!h.hit(0)) continue;
         ++hits;
-        const D3 od = d3(o), dd = d3(d), g = cross3(sub3(v[1], v[0]), sub3(v[2], v[0]));
+        const D3 od = simd::v3d(o), dd = simd::v3d(d), g = cross(v[1] - v[0], v[2] - v[0]);
         const double t = h.t[0], size = std::max({max_abs(v[0]), max_abs(v[1]), max_abs(v[2]), max_abs(od)});
         bool in_box = true;
         for (int k = 0; k < 3; ++k) {
@@ -238,7 +237,7 @@ TEST(GrazingDepth, AHitsPointStaysInTheTrianglesBox) {
           in_box = in_box && p >= std::min({v[0][k], v[1][k], v[2][k]}) - pad &&
                    p <= std::max({v[0][k], v[1][k], v[2][k]}) + pad;
         }
-        const double exact_t = dot3(g, sub3(v[0], od)) / dot3(g, dd);
+        const double exact_t = dot(g, v[0] - od) / dot(g, dd);
         const bool near_exact = test == TriangleTest::moller_trumbore &&
                                 std::fabs(t - exact_t) <= 0x1p-12 * (std::fabs(t) + (max_abs(od) + size) / max_abs(dd));
         if (!in_box && !near_exact && ++failures <= 5)

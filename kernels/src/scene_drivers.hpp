@@ -36,6 +36,7 @@
 #include "block_tracer.hpp"
 #include "hit_collector.hpp"
 #include "ray_packets.hpp"
+#include "polyhit/simd/slab.hpp"
 #include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
 #include "embree_bvh.hpp"
@@ -121,9 +122,6 @@ struct RayBoxes {
     }
   }
 
-  static F widen_down(F x) { return x * simd::select(x > F(0.f), F(1.f - 0x1p-20f), F(1.f + 0x1p-20f)); }
-  static F widen_up(F x) { return x * simd::select(x > F(0.f), F(1.f + 0x1p-20f), F(1.f - 0x1p-20f)); }
-
   // Boxes g .. g+W-1 that the segment [tlo, thi] may meet.
   M test(const Blocks& B, std::size_t g, float tlo, float thi) const {
     F tmin(tlo), tmax(thi);
@@ -137,8 +135,7 @@ struct RayBoxes {
         continue;
       }
       const F t0 = (lo - o[a]) * inv[a], t1 = (hi - o[a]) * inv[a];
-      const auto ascending = t0 < t1;
-      const F enter = widen_down(simd::select(ascending, t0, t1)), leave = widen_up(simd::select(ascending, t1, t0));
+      const auto [enter, leave] = simd::widened_slab<Arch>(t0, t1);
       tmin = simd::select(enter > tmin, enter, tmin);
       tmax = simd::select(leave < tmax, leave, tmax);
     }

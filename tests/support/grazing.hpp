@@ -1,25 +1,16 @@
 // support/grazing.hpp: rays that graze a triangle, for the tests of what a hit's t does
 // at grazing incidence (triangle_cases_test's GrazingDepth, models_test's near-grazing
-// band), with the double-precision vectors they need.
+// band). Vectors in double are polyhit's own (simd/vec3.hpp).
 #pragma once
 
-#include <array>
 #include <cmath>
 
+#include "polyhit/simd/vec3.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::testing {
 
-using D3 = std::array<double, 3>;
-
-inline D3 sub3(D3 a, D3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dot3(D3 a, D3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline D3 cross3(D3 a, D3 b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-inline D3 unit3(D3 v) {
-  const double l = std::sqrt(dot3(v, v));
-  return {v[0] / l, v[1] / l, v[2] / l};
-}
-inline D3 d3(Vec3 p) { return {p.x, p.y, p.z}; }
+using D3 = simd::V3<double>;
 
 struct GrazingRay {
   Vec3 o, d;
@@ -30,14 +21,18 @@ struct GrazingRay {
 // v0 + r1 (v1 - v0) + r2 (v2 - v0) from `back` away; computed in double, rounded once.
 inline GrazingRay grazing_ray(const D3 (&v)[3], double r1, double r2, double theta, double phi, double side,
                               double back) {
-  const D3 e1 = sub3(v[1], v[0]), e2 = sub3(v[2], v[0]), n = unit3(cross3(e1, e2)), x = unit3(e1), y = cross3(n, x);
-  double o[3], d[3];
+  const auto unit = [](D3 a) { return (1 / std::sqrt(dot(a, a))) * a; };
+  const D3 e1 = v[1] - v[0], e2 = v[2] - v[0], n = unit(cross(e1, e2)), x = unit(e1), y = cross(n, x);
+  const auto f = [](double c) { return static_cast<float>(c); };
+  GrazingRay r;
+  float* o[3] = {&r.o.x, &r.o.y, &r.o.z};
+  float* d[3] = {&r.d.x, &r.d.y, &r.d.z};
   for (int k = 0; k < 3; ++k) {
-    d[k] = std::cos(theta) * (std::cos(phi) * x[k] + std::sin(phi) * y[k]) + side * std::sin(theta) * n[k];
-    o[k] = v[0][k] + r1 * e1[k] + r2 * e2[k] - back * d[k];
+    const double dk = std::cos(theta) * (std::cos(phi) * x[k] + std::sin(phi) * y[k]) + side * std::sin(theta) * n[k];
+    *d[k] = f(dk);
+    *o[k] = f(v[0][k] + r1 * e1[k] + r2 * e2[k] - back * dk);
   }
-  const auto f = [](double x) { return static_cast<float>(x); };
-  return {{f(o[0]), f(o[1]), f(o[2])}, {f(d[0]), f(d[1]), f(d[2])}};
+  return r;
 }
 
 }  // namespace polyhit::testing

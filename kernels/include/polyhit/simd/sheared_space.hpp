@@ -43,7 +43,8 @@ struct ShearedSpace {
     const M no(false);
     // Member by member, not an aggregate: that zero-fills the whole object first (a
     // rep stos of ~1 KB on AVX-512, paid per ray by the blocks and embree models), and
-    // the permute's indices and origin are set on the mixed path only.
+    // the permute's indices and origin are set on the mixed path only (and zeroed on the
+    // ISAs without a permute, which never read them).
     ShearedSpace s;
     s.ray = ray;
     s.uniform = false;

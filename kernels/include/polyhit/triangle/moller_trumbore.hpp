@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/slab.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
@@ -80,7 +81,7 @@ struct MollerTrumbore {
     // (clamp_to_box). Above the band it errs by at most ~2^-12 of that, which is what
     // lets the scene models prune by depth (scene_drivers.hpp). A wider band would allow
     // a smaller margin, but more packets would enter it; this check costs the ray-packet
-    // loop about 12% (README, "Depth").
+    // loop about 13% (README, "Depth").
     const auto band = valid & (abs_den <= guard * F(0x1p6f));
     if (simd::any(band)) [[unlikely]] {
       const HeldDepth<Arch> held = clamp_to_box<Arch>(band, r, prim, t);
@@ -102,7 +103,7 @@ struct MollerTrumbore {
   // the triangle's box, and a miss where it does not cross it (so no true hit is lost).
   // The box is the reconstructed vertices' bounds (v1 = v0 - E1, v2 = v0 + E2, each within
   // an ulp of |v|) padded by 2^-20 of its largest |coordinate|, and each slab's t is
-  // widened by 2^-20 relatively, beyond its rounding (one subtraction, one division). So
+  // widened past its rounding (simd/slab.hpp). So
   // t stays within the box, as the true meeting point does: a scene model that culls a
   // block by depth culls no hit the soup would take. Only +, -, / and compares: the same
   // bits on every ISA. Rare, so kept out of the loop.
@@ -128,7 +129,7 @@ struct MollerTrumbore {
       lo[a] = min3(v0[a], v1[a], v2[a]), hi[a] = max3(v0[a], v1[a], v2[a]);
       size = max3(size, simd::abs(lo[a]), simd::abs(hi[a]));
     }
-    const F pad = size * F(0x1p-20f), zero(0.f), down(1.f - 0x1p-20f), up(1.f + 0x1p-20f);
+    const F pad = size * F(0x1p-20f), zero(0.f);
     F enter(-simd::inf), leave(simd::inf);
     M crosses = band;
     for (int a = 0; a < 3; ++a) {
@@ -136,10 +137,7 @@ struct MollerTrumbore {
       // a zero component: the slab holds the whole line, or none of it
       const M sloped = r.d[a] != zero;
       crosses = crosses & (sloped | ((l <= r.o[a]) & (r.o[a] <= h)));
-      const F t0 = (l - r.o[a]) / r.d[a], t1 = (h - r.o[a]) / r.d[a];
-      const M ascending = t0 < t1;
-      F near = simd::select(ascending, t0, t1), far = simd::select(ascending, t1, t0);
-      near = near * simd::select(near > zero, down, up), far = far * simd::select(far > zero, up, down);
+      const auto [near, far] = simd::widened_slab<Arch>((l - r.o[a]) / r.d[a], (h - r.o[a]) / r.d[a]);
       enter = simd::select(sloped & (near > enter), near, enter);
       leave = simd::select(sloped & (far < leave), far, leave);
     }

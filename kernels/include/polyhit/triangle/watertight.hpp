@@ -74,7 +74,11 @@ struct Watertight {
 
     // a zero edge function needs its exact sign, and maybe the tie rule
     const M needs_exact = valid & ((U == zero) | (V == zero) | (W == zero));
-    if (simd::any(needs_exact)) resolve_exact<Arch>(needs_exact, x, y, U, V, W, inside);
+    if (simd::any(needs_exact)) [[unlikely]] {
+      const EdgeFunctions<Arch> e = resolve_exact<Arch>(needs_exact, {{x[0], x[1], x[2]}}, {{y[0], y[1], y[2]}},
+                                                        {U, V, W, inside});
+      U = e.U, V = e.V, W = e.W, inside = e.inside;
+    }
 
     // calculate determinant; det > 0 is a front face, d.n < 0 for n = (v1-v0) x (v2-v0)
     // (README, "Semantics": Faces). det = 0
@@ -95,22 +99,31 @@ struct Watertight {
     return valid;
   }
 
-  // Lane by lane: exact signs in double and the tie rule, for the lanes in `which`.
-  // Rare, so kept out of the loop it would otherwise be flattened into.
+  // The edge functions and the inside mask.
   template <class Arch>
-  [[gnu::noinline]] static void resolve_exact(typename simd::lanes<Arch>::M which, const typename simd::lanes<Arch>::F (&x)[3],
-                            const typename simd::lanes<Arch>::F (&y)[3], typename simd::lanes<Arch>::F& U,
-                            typename simd::lanes<Arch>::F& V, typename simd::lanes<Arch>::F& W,
-                            typename simd::lanes<Arch>::M& inside) {
+  struct EdgeFunctions {
+    typename simd::lanes<Arch>::F U, V, W;
+    typename simd::lanes<Arch>::M inside;
+  };
+
+  // Lane by lane: exact signs in double and the tie rule, for the lanes in `which`.
+  // Rare, so kept out of the loop it would otherwise be flattened into, and given its
+  // arguments by value: by reference, the loop stored x, y and the edge functions to the
+  // stack on every iteration, for a call it seldom makes.
+  template <class Arch>
+  [[gnu::noinline]] static EdgeFunctions<Arch> resolve_exact(typename simd::lanes<Arch>::M which,
+                                                             simd::V3<typename simd::lanes<Arch>::F> x,
+                                                             simd::V3<typename simd::lanes<Arch>::F> y,
+                                                             EdgeFunctions<Arch> e) {
     constexpr std::size_t Wd = simd::lanes<Arch>::width;
     bool lane[Wd], in[Wd];
     simd::store_mask_lanes<Arch>(lane, which);
-    simd::store_mask_lanes<Arch>(in, inside);
+    simd::store_mask_lanes<Arch>(in, e.inside);
     const simd::LaneArray<Arch> X[3] = {simd::LaneArray<Arch>(x[0]), simd::LaneArray<Arch>(x[1]),
                                         simd::LaneArray<Arch>(x[2])};
     const simd::LaneArray<Arch> Y[3] = {simd::LaneArray<Arch>(y[0]), simd::LaneArray<Arch>(y[1]),
                                         simd::LaneArray<Arch>(y[2])};
-    simd::LaneArray<Arch> u(U), v(V), w(W);
+    simd::LaneArray<Arch> u(e.U), v(e.V), w(e.W);
     for (std::size_t i = 0; i < Wd; ++i) {
       if (!lane[i]) continue;
       const int su = simd::exact_edge_sign(X[1][i], Y[1][i], X[2][i], Y[2][i], u[i]);
@@ -118,10 +131,7 @@ struct Watertight {
       const int sw = simd::exact_edge_sign(X[0][i], Y[0][i], X[1][i], Y[1][i], w[i]);
       in[i] = su != 0 && su == sv && sv == sw;
     }
-    U = u.get();
-    V = v.get();
-    W = w.get();
-    inside = simd::load_mask_lanes<Arch>(in);
+    return {u.get(), v.get(), w.get(), simd::load_mask_lanes<Arch>(in)};
   }
 };
 

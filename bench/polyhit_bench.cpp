@@ -149,7 +149,7 @@ std::string isa_name(Isa isa) { return std::string(to_string(isa)); }
 // The scene-model family: every model on spot and on soups of K = 1 ... 10^6, against
 // Embree's triangles on the same scene and rays. The soup stops at K = 4,096 and blocks
 // at 65,536, where one batch would take seconds.
-constexpr int model_ks[] = {1, 16, 256, 4096, 65536, 1000000};
+constexpr int model_ks[] = {1, 16, 64, 256, 1024, 4096, 65536, 1000000};
 constexpr Model models[] = {Model::automatic, Model::soup, Model::blocks, Model::embree};
 
 const Data& model_data(int k, Workload w, Coherence c, bool octagons = false) {

@@ -401,6 +401,7 @@ void register_all() {
                   if (!soup) soup = std::make_unique<TriangleSoup>(d.mesh.positions, d.mesh.indices);
                   TriangleOptions o;
                   o.test = t, o.isa = isa, o.layout = layout;
+                  o.model = Model::soup;  // the kernels brute force, not automatic's box test
                   run_polyhit(s, *soup, *d.rays, o, any, double(bytes_per_primitive(t)));
                 });
                 // the headline cases also on two threads, to show scaling
@@ -432,6 +433,7 @@ void register_all() {
                                          const PolygonSoup soup(d.mesh.positions, d.mesh.offsets, d.mesh.indices);
                                          PolygonOptions o;
                                          o.test = t, o.isa = isa, o.layout = Layout::ray_packets;
+                                         o.model = Model::soup;  // brute force, as the triangles'
                                          run_polyhit(s, soup, *d.rays, o, false, double(bytes_per_primitive(soup, t)));
                                        });
       for (embree::Api api : {embree::Api::one, embree::Api::sixteen, embree::Api::stream})

@@ -232,6 +232,71 @@ TEST(Models, RaysFromFarAwayAndFromInsideMatchTheSoup) {
   for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
 }
 
+// Model::automatic's soup tests each ray packet against the soup's padded box before the
+// kernel (kernels/src/soup_box.hpp). On a cube the box is tight, so rays at its faces,
+// edges and corners, segments that end or start on its surface, rays running in its face
+// planes, rays that pass a few ulps outside it, tiny direction components and rays from
+// far away decide whether that test is conservative: automatic must give the brute-force
+// soup's answers bit for bit, for every test.
+scenes::RaySet rays_at_the_box(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t seed) {
+  scenes::Rng rng(seed);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  std::normal_distribution<float> g;
+  const auto pick = [&](float a, float b) {
+    const float r = unit(rng);  // an end exactly, or a point between
+    return r < 0.2f ? a : r < 0.4f ? b : a + (b - a) * unit(rng);
+  };
+  scenes::RaySet rays;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 p{pick(lo.x, hi.x), pick(lo.y, hi.y), pick(lo.z, hi.z)};
+    const int axis = static_cast<int>(i % 3);
+    float& on = axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+    on = (i / 3) % 2 ? (axis == 0 ? hi.x : axis == 1 ? hi.y : hi.z) : (axis == 0 ? lo.x : axis == 1 ? lo.y : lo.z);
+    if (i % 7 == 0) on = std::nextafter(on, on > 0.f ? 2 * on + 1 : 2 * on - 1);  // just outside
+    Vec3 d{g(rng), g(rng), g(rng)};
+    float& along = axis == 0 ? d.x : axis == 1 ? d.y : d.z;
+    if (i % 5 == 0) along = 0.f;                      // in the face's plane
+    else if (i % 5 == 1) along = along > 0.f ? 0x1p-110f : -0x1p-110f;  // below 2^-100
+    const float s = i % 4 == 0 ? 1e3f : 1.f + unit(rng);
+    const Vec3 o{p.x - s * d.x, p.y - s * d.y, p.z - s * d.z};
+    switch (i % 4) {
+      case 0: rays.add(o, d); break;
+      case 1: rays.add(o, d, 0.f, s); break;  // ends at the surface
+      case 2: rays.add(o, d, s); break;       // starts there
+      default: rays.add(o, d, -s, std::nextafter(s, 0.f));
+    }
+  }
+  return rays;
+}
+
+TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
+  struct Cube {
+    Vec3 lo, hi;
+  };
+  for (const Cube& c : {Cube{{-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}}, Cube{{0.f, 0.f, 0.f}, {1e-3f, 2e-3f, 3e-3f}},
+                        Cube{{1e4f, -1e4f, 3e4f}, {1e4f + 0.5f, -1e4f + 0.25f, 3e4f + 1.f}}}) {
+    SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
+    const scenes::Mesh m = scenes::box(c.lo, c.hi);
+    const TriangleSoup tris(m.positions, m.offsets, m.indices);
+    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+    ASSERT_EQ(choose_model(Model::automatic, tris.size()), Model::soup);
+    const scenes::RaySet rays = rays_at_the_box(c.lo, c.hi, scaled(6000), 21);
+    const auto expect_same = [&](const auto& soup, auto test) {
+      SCOPED_TRACE(std::string(to_string(test)));
+      for (bool cull : {false, true}) {
+        const Result ref = run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::soup);
+        const Result got = run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::automatic);
+        EXPECT_EQ(mismatches(ref, got, rays), 0u);
+        // the rays are at the surface: most segments hit it
+        EXPECT_GT(std::count_if(ref.hits.prim.begin(), ref.hits.prim.end(), [](std::uint32_t p) { return p != no_hit; }),
+                  static_cast<std::ptrdiff_t>(rays.size() / 5));
+      }
+    };
+    for (TriangleTest t : all_triangle_tests) expect_same(tris, t);
+    for (PolygonTest t : all_polygon_tests) expect_same(quads, t);
+  }
+}
+
 TEST(Models, BytesPerPrimitiveCountEachModel) {
   const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
   const TriangleSoup soup(m.positions, m.indices);

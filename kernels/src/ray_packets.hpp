@@ -5,6 +5,7 @@
 #include "exact_ordering.hpp"
 #include "prim_fetch.hpp"
 #include "ray_plumbing.hpp"
+#include "soup_box.hpp"
 
 namespace polyhit::detail {
 
@@ -31,6 +32,8 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
     // the rays for the exact-order hooks, spilled once per packet when first needed (only
     // named, not built, for the other methods)
     [[maybe_unused]] std::conditional_t<exact_order<Method>, std::optional<simd::SpilledRays<Arch>>, char> spilled{};
+    // a packet whose lanes are all invalid, or all outside automatic's soup box, skips the loop
+    if (simd::none(valid)) last = first;
     for (std::size_t p = first; p < last; ++p) {
       const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
                                      P.slot_floats, P.count[p]};
@@ -105,8 +108,9 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       RayPacket<Arch> bucket;
       bucket.gather(r, ids, m);
       M any(false);
-      const Best<Arch> best =
-          trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, bucket.lanes_(), simd::load_mask_lanes<Arch>(bucket.valid), k, any);
+      M valid = simd::load_mask_lanes<Arch>(bucket.valid);
+      if (job.soup_box) valid = may_reach_box<Method, Arch>(bucket.lanes_(), valid, *job.soup_box);
+      const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, bucket.lanes_(), valid, k, any);
       scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
     });
     pending_count = 0;
@@ -151,6 +155,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       if (pending_count >= pending_max) flush();
       continue;
     }
+    if (job.soup_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.soup_box);
     M any(false);
     const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, lanes_in, valid, key, any);
     if constexpr (!AnyHit) {

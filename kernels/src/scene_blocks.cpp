@@ -51,6 +51,20 @@ Bounds bounds_of(std::span<const Vec3> points) {
   return b;
 }
 
+SceneBox scene_box(const std::vector<Bounds>& bounds) {
+  SceneBox box;
+  if (bounds.empty()) return box;
+  for (int a = 0; a < 3; ++a) box.lo[a] = HUGE_VALF, box.hi[a] = -HUGE_VALF;
+  for (const Bounds& b : bounds)
+    for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], b.lo[a]), box.hi[a] = std::max(box.hi[a], b.hi[a]);
+  for (int a = 0; a < 3; ++a) box.extent = std::max({box.extent, std::fabs(box.lo[a]), std::fabs(box.hi[a])});
+  // the same pad as a block's (spatial_blocks), from the largest size, so never less
+  const float pad = box.extent * box_pad + 0x1p-100f;
+  for (int a = 0; a < 3; ++a) box.lo[a] -= pad, box.hi[a] += pad;
+  box.empty = false;
+  return box;
+}
+
 Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent) {
   // groups of primitives: runs of 16 in Morton order, or Embree's SAH leaves
   std::vector<std::vector<std::size_t>> groups;

@@ -26,6 +26,19 @@ Bounds bounds_of(std::span<const Vec3> points);
 // and the slab test pads each ray the same way by its origin's largest |coordinate|.
 inline constexpr float box_pad = 0x1p-18f;
 
+// A soup's box, for Model::automatic's soup (soup_box.hpp): the union of its primitives'
+// bounds, padded as a block's box is (box_pad of its largest |coordinate|, `extent`), so
+// it holds every block's box. Empty for a soup with no primitives.
+struct SceneBox {
+  float lo[3] = {0.f, 0.f, 0.f}, hi[3] = {0.f, 0.f, 0.f};
+  float extent = 0.f;
+  bool empty = true;
+};
+SceneBox scene_box(const std::vector<Bounds>& bounds);
+// From this many primitives on: below, the box test costs a ray packet more than the
+// kernel it can save (README, "Scene models": 0.46-0.6x at one triangle)
+inline constexpr std::size_t soup_box_min_prims = 16;
+
 // Blocks of spatially coherent primitives, with their padded boxes; `extent` receives
 // the scene's largest |coordinate|.
 //   Morton (Model::blocks): primitives sorted by the Morton code of their bounds' centres
@@ -65,6 +78,8 @@ struct SoupCache {
   std::once_flag once[max_tests];
   Prepared prepared[max_tests];
   std::vector<Bounds> bounds;
+  std::once_flag box_once;
+  SceneBox box;  // made on first use (submit.hpp, scene_box_of)
   SceneModels models;
   // inside.hpp's check, made once: empty when the soup is a closed mesh
   std::once_flag closed_once;

@@ -54,6 +54,11 @@ const SceneModels::Spatial& spatial_model(const Soup& soup, Test test, Model mod
   return cache.models.spatial_of(grouping, static_cast<int>(test), prepared(soup, test), cache.bounds);
 }
 
+inline const SceneBox& scene_box_of(SoupCache& cache) {
+  std::call_once(cache.box_once, [&] { cache.box = scene_box(cache.bounds); });
+  return cache.box;
+}
+
 template <class Soup, class Test>
 const EmbreeBvh& bvh_model(const Soup& soup, Test test) {
   return cache_of(soup).models.bvh_of(static_cast<int>(test), spatial_model(soup, test, Model::embree));
@@ -114,6 +119,13 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
                   leaf.active,
                   sink};
   job.even_odd = options.fill == Fill::even_odd;
+  // automatic's soup: ray packets first test the soup's box (soup_box.hpp); Model::soup,
+  // asked for by name, stays brute force
+  if (options.model == Model::automatic && model == Model::soup && !leaf.active && !sink &&
+      soup.size() >= soup_box_min_prims) {
+    const SceneBox& box = scene_box_of(cache_of(soup));
+    if (!box.empty) job.soup_box = &box;
+  }
   if (model != Model::soup) {
     const auto& spatial = spatial_model(soup, options.test, model);
     job.spatial = &spatial.blocks;

@@ -32,7 +32,8 @@ inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 //              tests the boxes in SIMD and runs the kernel only on the blocks it may hit.
 //   embree:    Embree 3 builds and traverses a BVH over the same blocks (user geometry),
 //              and polyhit's kernel runs in its leaves.
-//   automatic: by primitive count, from measured crossovers (see choose_model).
+//   automatic: by primitive count, from measured crossovers (see choose_model); its soup
+//              first tests each packet of rays against the soup's padded box.
 enum class Model { automatic, soup, blocks, embree };
 
 // When a polygon's winding number about the ray's line counts as inside. Only
@@ -61,10 +62,13 @@ std::optional<Fill> parse_fill(std::string_view name);  // "nonzero", "even_odd"
 std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "blocks", "embree"
 
 // The documented rule behind Model::automatic: soup up to soup_max_prims primitives,
-// blocks up to blocks_max_prims, embree beyond. From polyhit-bench's model/ family (see
-// the README): the soup won at K = 16 and 256, embree at 4,096, and blocks at none, so
-// the blocks range is empty.
-inline constexpr std::size_t soup_max_prims = 384;
+// blocks up to blocks_max_prims, embree beyond. automatic's soup tests each ray packet
+// against the soup's padded box first, which Model::soup, asked for by name, does not.
+// From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was the
+// fastest at K = 16 and 64 on hit-heavy and miss-heavy rays, embree at 256 on miss-heavy
+// rays (blocks 0.73x, the soup 0.37x) and within 0.76x of blocks on hit-heavy ones, and
+// the fastest from 1,024; so the blocks range is empty.
+inline constexpr std::size_t soup_max_prims = 128;
 inline constexpr std::size_t blocks_max_prims = soup_max_prims;
 Model choose_model(Model requested, std::size_t prim_count);
 

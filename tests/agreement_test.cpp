@@ -18,25 +18,25 @@ namespace polyhit::testing {
 namespace {
 
 using D3 = simd::V3<double>;
-D3 d3(Vec3 v) { return {{v.x, v.y, v.z}}; }
+using simd::v3d;
 double len(D3 a) { return std::sqrt(dot(a, a)); }
 
 // Is the ray clear of every face's boundary? Faces are convex, as vertex lists.
 bool clear_of_edges(const std::vector<std::vector<Vec3>>& faces, Vec3 o, Vec3 d) {
-  const D3 O = d3(o), D = d3(d);
+  const D3 O = v3d(o), D = v3d(d);
   std::vector<double> ts;
   for (const auto& f : faces) {
-    const D3 n = cross(d3(f[1]) - d3(f[0]), d3(f[2]) - d3(f[0]));
+    const D3 n = cross(v3d(f[1]) - v3d(f[0]), v3d(f[2]) - v3d(f[0]));
     const double nd = dot(n, D);
     if (std::abs(nd) < 0.1 * len(n) * len(D)) return false;  // near grazing magnifies every error
-    const double t = dot(n, d3(f[0]) - O) / nd;
+    const double t = dot(n, v3d(f[0]) - O) / nd;
     const D3 p = O + t * D;
     // signed distance to each edge line, over the face's size
     double size = 0;
-    for (std::size_t k = 0; k < f.size(); ++k) size = std::max(size, len(d3(f[k]) - d3(f[0])));
+    for (std::size_t k = 0; k < f.size(); ++k) size = std::max(size, len(v3d(f[k]) - v3d(f[0])));
     bool inside = true;
     for (std::size_t k = 0; k < f.size(); ++k) {
-      const D3 a = d3(f[k]), b = d3(f[(k + 1) % f.size()]);
+      const D3 a = v3d(f[k]), b = v3d(f[(k + 1) % f.size()]);
       const double dist = dot(cross(b - a, p - a), n) / (len(b - a) * len(n));
       if (std::abs(dist) < 1e-3 * size) return false;
       inside = inside && dist > 0;

@@ -269,6 +269,34 @@ scenes::RaySet rays_at_the_box(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t se
   return rays;
 }
 
+// The box lo..hi with each face cut into n x n quads (so that the soup is large enough
+// for automatic's box test), counter-clockwise from outside.
+scenes::Mesh tiled_box(Vec3 lo, Vec3 hi, int n) {
+  scenes::Mesh m;
+  const float l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+  const auto at = [&](int a, float s) { return l[a] + (h[a] - l[a]) * s; };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      // (u, v, axis) is a right-handed frame; the lo side's quads turn the other way
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          std::vector<std::uint32_t> face;
+          for (const auto [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+            float p[3];
+            p[axis] = side ? h[axis] : l[axis];
+            p[u] = at(u, float(i + di) / float(n));
+            p[v] = at(v, float(j + dj) / float(n));
+            face.push_back(static_cast<std::uint32_t>(m.positions.size()));
+            m.positions.push_back({p[0], p[1], p[2]});
+          }
+          if (!side) std::reverse(face.begin(), face.end());
+          m.add_face(face);
+        }
+    }
+  return m;
+}
+
 TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
   struct Cube {
     Vec3 lo, hi;
@@ -276,10 +304,14 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
   for (const Cube& c : {Cube{{-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}}, Cube{{0.f, 0.f, 0.f}, {1e-3f, 2e-3f, 3e-3f}},
                         Cube{{1e4f, -1e4f, 3e4f}, {1e4f + 0.5f, -1e4f + 0.25f, 3e4f + 1.f}}}) {
     SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
-    const scenes::Mesh m = scenes::box(c.lo, c.hi);
+    const scenes::Mesh m = tiled_box(c.lo, c.hi, 2);
     const TriangleSoup tris(m.positions, m.offsets, m.indices);
     const PolygonSoup quads(m.positions, m.offsets, m.indices);
-    ASSERT_EQ(choose_model(Model::automatic, tris.size()), Model::soup);
+    // both soups take automatic's soup, with its box test
+    for (std::size_t size : {tris.size(), quads.size()}) {
+      ASSERT_EQ(choose_model(Model::automatic, size), Model::soup);
+      ASSERT_GE(size, soup_box_min_prims);
+    }
     const scenes::RaySet rays = rays_at_the_box(c.lo, c.hi, scaled(6000), 21);
     const auto expect_same = [&](const auto& soup, auto test) {
       SCOPED_TRACE(std::string(to_string(test)));

@@ -108,9 +108,10 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       RayPacket<Arch> bucket;
       bucket.gather(r, ids, m);
       M any(false);
+      const simd::RayLanes<Arch> lanes_in = bucket.lanes_();
       M valid = simd::load_mask_lanes<Arch>(bucket.valid);
-      if (job.soup_box) valid = may_reach_box<Method, Arch>(bucket.lanes_(), valid, *job.soup_box);
-      const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, bucket.lanes_(), valid, k, any);
+      if (job.soup_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.soup_box);
+      const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, lanes_in, valid, k, any);
       scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
     });
     pending_count = 0;

@@ -51,16 +51,30 @@ Bounds bounds_of(std::span<const Vec3> points) {
   return b;
 }
 
+namespace {
+// b padded by box_pad of its largest |coordinate|, which `size` receives: every box the
+// culling tests (a block's, the soup's) is padded this one way.
+Bounds padded(const Bounds& b, float& size) {
+  size = 0.f;
+  for (int a = 0; a < 3; ++a) size = std::max({size, std::fabs(b.lo[a]), std::fabs(b.hi[a])});
+  const float pad = size * box_pad + 0x1p-100f;
+  Bounds out;
+  for (int a = 0; a < 3; ++a) out.lo[a] = b.lo[a] - pad, out.hi[a] = b.hi[a] + pad;
+  return out;
+}
+
+constexpr Bounds empty_bounds{{HUGE_VALF, HUGE_VALF, HUGE_VALF}, {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF}};
+}  // namespace
+
 SceneBox scene_box(const std::vector<Bounds>& bounds) {
   SceneBox box;
   if (bounds.empty()) return box;
-  for (int a = 0; a < 3; ++a) box.lo[a] = HUGE_VALF, box.hi[a] = -HUGE_VALF;
+  Bounds all = empty_bounds;
   for (const Bounds& b : bounds)
-    for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], b.lo[a]), box.hi[a] = std::max(box.hi[a], b.hi[a]);
-  for (int a = 0; a < 3; ++a) box.extent = std::max({box.extent, std::fabs(box.lo[a]), std::fabs(box.hi[a])});
-  // the same pad as a block's (spatial_blocks), from the largest size, so never less
-  const float pad = box.extent * box_pad + 0x1p-100f;
-  for (int a = 0; a < 3; ++a) box.lo[a] -= pad, box.hi[a] += pad;
+    for (int a = 0; a < 3; ++a) all.lo[a] = std::min(all.lo[a], b.lo[a]), all.hi[a] = std::max(all.hi[a], b.hi[a]);
+  // padded as a block's box, from the largest size, so it holds every block's box
+  const Bounds b = padded(all, box.extent);
+  for (int a = 0; a < 3; ++a) box.lo[a] = b.lo[a], box.hi[a] = b.hi[a];
   box.empty = false;
   return box;
 }
@@ -116,17 +130,17 @@ Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grou
   for (auto& row : out.box) row.assign(rows, 0.f);
   extent = 0.f;
   for (std::size_t b = 0; b < n; ++b) {
-    float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
+    Bounds block = empty_bounds;
     for (int lane = 0; lane < block_lanes; ++lane) {
       const std::int32_t p = out.prim[b * block_lanes + lane];
       if (p < 0) continue;
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], bounds[p].lo[a]), hi[a] = std::max(hi[a], bounds[p].hi[a]);
+      for (int a = 0; a < 3; ++a)
+        block.lo[a] = std::min(block.lo[a], bounds[p].lo[a]), block.hi[a] = std::max(block.hi[a], bounds[p].hi[a]);
     }
-    float size = 0.f;
-    for (int a = 0; a < 3; ++a) size = std::max({size, std::fabs(lo[a]), std::fabs(hi[a])});
+    float size;
+    const Bounds box = padded(block, size);
     extent = std::max(extent, size);
-    const float pad = size * box_pad + 0x1p-100f;
-    for (int a = 0; a < 3; ++a) out.box[a][b] = lo[a] - pad, out.box[3 + a][b] = hi[a] + pad;
+    for (int a = 0; a < 3; ++a) out.box[a][b] = box.lo[a], out.box[3 + a][b] = box.hi[a];
   }
   return out;
 }

@@ -35,9 +35,6 @@ struct SceneBox {
   bool empty = true;
 };
 SceneBox scene_box(const std::vector<Bounds>& bounds);
-// From this many primitives on: below, the box test costs a ray packet more than the
-// kernel it can save (README, "Scene models": 0.46-0.6x at one triangle)
-inline constexpr std::size_t soup_box_min_prims = 16;
 
 // Blocks of spatially coherent primitives, with their padded boxes; `extent` receives
 // the scene's largest |coordinate|.

@@ -66,10 +66,13 @@ std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "bl
 // against the soup's padded box first, which Model::soup, asked for by name, does not.
 // From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was the
 // fastest at K = 16 and 64 on hit-heavy and miss-heavy rays, embree at 256 on miss-heavy
-// rays (blocks 0.73x, the soup 0.37x) and within 0.76x of blocks on hit-heavy ones, and
+// rays (blocks 0.73x, the soup 0.37x) and 0.77-0.84x of blocks on hit-heavy ones, and
 // the fastest from 1,024; so the blocks range is empty.
 inline constexpr std::size_t soup_max_prims = 128;
 inline constexpr std::size_t blocks_max_prims = soup_max_prims;
+// automatic's soup tests the box from this many primitives on: below, the test costs a
+// ray packet more than the kernel it can save (0.46-0.6x at one triangle).
+inline constexpr std::size_t soup_box_min_prims = 16;
 Model choose_model(Model requested, std::size_t prim_count);
 
 // The documented rule behind Layout::automatic.

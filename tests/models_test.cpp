@@ -297,12 +297,29 @@ scenes::Mesh tiled_box(Vec3 lo, Vec3 hi, int n) {
   return m;
 }
 
+// `model` in ray packets gives the brute-force soup's answers, with and without culling,
+// on rays aimed at the surface (so that most of them hit it, which is checked too).
+template <class Soup, class Test>
+void expect_packets_match_soup(const Soup& soup, const scenes::RaySet& rays, Test test, Model model) {
+  SCOPED_TRACE(std::string(to_string(test)));
+  for (bool cull : {false, true}) {
+    const Result ref = run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::soup);
+    EXPECT_EQ(mismatches(ref, run(soup, rays, test, Isa::best, cull, Layout::ray_packets, model), rays), 0u);
+    EXPECT_GT(std::count_if(ref.hits.prim.begin(), ref.hits.prim.end(), [](std::uint32_t p) { return p != no_hit; }),
+              static_cast<std::ptrdiff_t>(rays.size() / 5));
+  }
+}
+
+// Boxes where a box test's rounding could go wrong: at the origin, tiny, and far out.
+struct Cube {
+  Vec3 lo, hi;
+};
+const Cube test_cubes[] = {{{-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}},
+                           {{0.f, 0.f, 0.f}, {1e-3f, 2e-3f, 3e-3f}},
+                           {{1e4f, -1e4f, 3e4f}, {1e4f + 0.5f, -1e4f + 0.25f, 3e4f + 1.f}}};
+
 TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
-  struct Cube {
-    Vec3 lo, hi;
-  };
-  for (const Cube& c : {Cube{{-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}}, Cube{{0.f, 0.f, 0.f}, {1e-3f, 2e-3f, 3e-3f}},
-                        Cube{{1e4f, -1e4f, 3e4f}, {1e4f + 0.5f, -1e4f + 0.25f, 3e4f + 1.f}}}) {
+  for (const Cube& c : test_cubes) {
     SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
     const scenes::Mesh m = tiled_box(c.lo, c.hi, 2);
     const TriangleSoup tris(m.positions, m.offsets, m.indices);
@@ -313,19 +330,62 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
       ASSERT_GE(size, soup_box_min_prims);
     }
     const scenes::RaySet rays = rays_at_the_box(c.lo, c.hi, scaled(6000), 21);
-    const auto expect_same = [&](const auto& soup, auto test) {
-      SCOPED_TRACE(std::string(to_string(test)));
-      for (bool cull : {false, true}) {
-        const Result ref = run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::soup);
-        const Result got = run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::automatic);
-        EXPECT_EQ(mismatches(ref, got, rays), 0u);
-        // the rays are at the surface: most segments hit it
-        EXPECT_GT(std::count_if(ref.hits.prim.begin(), ref.hits.prim.end(), [](std::uint32_t p) { return p != no_hit; }),
-                  static_cast<std::ptrdiff_t>(rays.size() / 5));
+    for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, Model::automatic);
+    for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, Model::automatic);
+  }
+}
+
+// Packets of parallel rays over a grid of origins, aimed along `dir` across the box
+// [lo, hi] from outside it: rays that reach the same few blocks, which the blocks model
+// broadcasts to the packet rather than trace ray by ray.
+scenes::RaySet coherent_bundles(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t seed) {
+  scenes::Rng rng(seed);
+  std::normal_distribution<float> g;
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  const Vec3 c{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2};
+  const float size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  scenes::RaySet rays;
+  while (rays.size() < n) {
+    Vec3 d{g(rng), g(rng), g(rng)};
+    const float len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    d = {d.x / len, d.y / len, d.z / len};
+    // a 4 x 4 grid of origins across the bundle, spaced by a fraction of the box
+    const Vec3 e1 = std::fabs(d.x) < 0.9f ? Vec3{0.f, -d.z, d.y} : Vec3{-d.z, 0.f, d.x};
+    const float e1_len = std::sqrt(e1.x * e1.x + e1.y * e1.y + e1.z * e1.z);
+    const Vec3 u{e1.x / e1_len, e1.y / e1_len, e1.z / e1_len};
+    const Vec3 v{d.y * u.z - d.z * u.y, d.z * u.x - d.x * u.z, d.x * u.y - d.y * u.x};
+    const float spread = size * 0.004f * (1.f + 4.f * unit(rng));
+    const Vec3 aim{c.x + size * 0.4f * g(rng), c.y + size * 0.4f * g(rng), c.z + size * 0.4f * g(rng)};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const float a = spread * float(i - 2), b = spread * float(j - 2);
+        const Vec3 o{aim.x + a * u.x + b * v.x - 2.f * size * d.x, aim.y + a * u.y + b * v.y - 2.f * size * d.y,
+                     aim.z + a * u.z + b * v.z - 2.f * size * d.z};
+        rays.add(o, d);
       }
-    };
-    for (TriangleTest t : all_triangle_tests) expect_same(tris, t);
-    for (PolygonTest t : all_polygon_tests) expect_same(quads, t);
+  }
+  return rays;
+}
+
+// The blocks model's ray packets (scenes of up to 16 blocks): coherent bundles take the
+// broadcast path, random rays mostly the ray-by-ray one, and both must give the soup's
+// answers bit for bit, closest and any hit, for every test.
+TEST(Models, BlocksInRayPacketsMatchTheSoup) {
+  for (const Cube& c : test_cubes) {
+    SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
+    // two nested cubes: a ray crosses up to four sheets, so depth pruning decides
+    const Vec3 q{(c.hi.x - c.lo.x) / 4, (c.hi.y - c.lo.y) / 4, (c.hi.z - c.lo.z) / 4};
+    const scenes::Mesh m =
+        join(tiled_box(c.lo, c.hi, 3), tiled_box({c.lo.x + q.x, c.lo.y + q.y, c.lo.z + q.z},
+                                                 {c.hi.x - q.x, c.hi.y - q.y, c.hi.z - q.z}, 2));
+    const TriangleSoup tris(m.positions, m.offsets, m.indices);
+    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+    // 78 quads, 156 triangles: within the 16 blocks of 16 the model traces in packets
+    ASSERT_LE(tris.size(), 256u);
+    scenes::RaySet rays = coherent_bundles(c.lo, c.hi, scaled(4000), 31);
+    rays.append(rays_at_the_box(c.lo, c.hi, scaled(3000), 32));
+    for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, Model::blocks);
+    for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, Model::blocks);
   }
 }
 

@@ -113,12 +113,7 @@ struct BlockTracer : TracerBase<Method_, Arch> {
         } else {
           closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
         }
-        best.t = simd::select(closer, c.t, best.t);
-        best.U = simd::select(closer, c.U, best.U);
-        best.V = simd::select(closer, c.V, best.V);
-        best.den = simd::select(closer, c.den, best.den);
-        best.prim = simd::select_int(closer, pid, best.prim);
-        if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
+        best.template take<Method::reports_fan>(closer, c, pid);
         improved = improved | closer;
         return false;
       }

@@ -11,59 +11,88 @@ namespace polyhit::detail {
 
 using simd::lanes;
 
+// W rays in the lanes against primitives broadcast one at a time, for the closest hit per
+// lane (or, with AnyHit, whether there is one). The soup's packets are shown every
+// primitive in index order; the blocks model's (scene_drivers.hpp), those of the blocks
+// their rays may reach. (Free functions over the caller's prepared rays and Best, not an
+// object holding them: the kernels' rare out-of-line paths take the prepared rays by
+// reference, and an object's escaping address would keep its Best in memory.)
+
+template <class Arch>
+BroadcastPrim<Arch> broadcast_prim(const Prepared& P, std::size_t p) {
+  return {P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p], P.slot_floats, P.count[p]};
+}
+
+// The rays for the exact-order hooks, spilled once per packet when first needed (only
+// named, not built, for the other methods).
+template <class Method, class Arch>
+struct SpillOnce {
+  const simd::RayLanes<Arch>& rays;
+  std::conditional_t<exact_order<Method>, std::optional<simd::SpilledRays<Arch>>, char> spilled{};
+  const simd::SpilledRays<Arch>& get() {
+    if (!spilled) spilled.emplace(rays);
+    return *spilled;
+  }
+};
+
+// Primitive p against the lanes of `valid`: the lanes it hits closer take it. InOrder: the
+// primitives come in ascending index order, so a strict < gives a tie in t to the lower
+// index; otherwise the index breaks the tie explicitly.
+template <class Method, bool Cull, bool InOrder, class Arch, class RayData>
+void closest_step(const Prepared& P, std::size_t p, const RayData& rd, typename lanes<Arch>::M valid,
+                  Best<Arch>& best, SpillOnce<Method, Arch>& spill) {
+  using M = typename lanes<Arch>::M;
+  using I = typename lanes<Arch>::I;
+  simd::Candidate<Arch> c;
+  const M hit = Method::template test<Cull, Arch>(valid, rd, broadcast_prim<Arch>(P, p), P.key[p], c);
+  const I pid(static_cast<std::int32_t>(p));
+  M closer;
+  if constexpr (exact_order<Method>) {
+    closer = exact_closer<Method, Arch>(hit, c, pid, best, P, [&](std::size_t j) { return spill.get()[j]; });
+  } else if constexpr (InOrder) {
+    closer = hit & (c.t < best.t);
+  } else {
+    closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
+  }
+  best.template take<Method::reports_fan>(closer, c, pid);
+}
+
+// Any hit: the lanes of `todo` that primitive p does not hit.
+template <class Method, bool Cull, class Arch, class RayData>
+typename lanes<Arch>::M unhit_step(const Prepared& P, std::size_t p, const RayData& rd, typename lanes<Arch>::M todo) {
+  simd::Candidate<Arch> c;
+  return todo & !Method::template test<Cull, Arch>(todo, rd, broadcast_prim<Arch>(P, p), P.key[p], c);
+}
+
+// The closest hits, once every primitive is shown: U and V become u and v.
+template <class Method, class Arch>
+void finish_packet(const Prepared& P, SpillOnce<Method, Arch>& spill, Best<Arch>& best) {
+  if constexpr (exact_order<Method>) {
+    finish_exact<Method, Arch>(P, spill.get(), best);
+  } else {
+    // one division per ray for u and v (0/1 on a miss)
+    best.U = best.U / best.den;
+    best.V = best.V / best.den;
+  }
+}
+
 // One packet against the primitives [first, last): closest hit (the Best per lane) or any hit.
 template <class Method, bool Cull, bool AnyHit, class Arch>
 Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, const simd::RayLanes<Arch>& lanes_in,
                         typename lanes<Arch>::M valid, int key, typename lanes<Arch>::M& any) {
   using M = typename lanes<Arch>::M;
-  using I = typename lanes<Arch>::I;
   const auto rd = Method::prepare(lanes_in, key);
   Best<Arch> best;
   if constexpr (AnyHit) {
     M todo = valid;
-    for (std::size_t p = first; p < last && simd::any(todo); ++p) {
-      const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
-                                     P.slot_floats, P.count[p]};
-      simd::Candidate<Arch> c;
-      todo = todo & !Method::template test<Cull, Arch>(todo, rd, prim, P.key[p], c);
-    }
+    for (std::size_t p = first; p < last && simd::any(todo); ++p) todo = unhit_step<Method, Cull, Arch>(P, p, rd, todo);
     any = valid & !todo;
   } else {
-    // the rays for the exact-order hooks, spilled once per packet when first needed (only
-    // named, not built, for the other methods)
-    [[maybe_unused]] std::conditional_t<exact_order<Method>, std::optional<simd::SpilledRays<Arch>>, char> spilled{};
+    SpillOnce<Method, Arch> spill{lanes_in};
     // a packet whose lanes are all invalid, or all outside automatic's soup box, skips the loop
     if (simd::none(valid)) last = first;
-    for (std::size_t p = first; p < last; ++p) {
-      const BroadcastPrim<Arch> prim{P.head.data() + p * P.head_floats, P.slots.data() + P.slot_offset[p],
-                                     P.slot_floats, P.count[p]};
-      simd::Candidate<Arch> c;
-      const M hit = Method::template test<Cull, Arch>(valid, rd, prim, P.key[p], c);
-      // perform closest test: strict, so the lowest index wins a tie
-      M closer;
-      if constexpr (exact_order<Method>) {
-        closer = exact_closer<Method, Arch>(hit, c, I(static_cast<std::int32_t>(p)), best, P, [&](std::size_t j) {
-          if (!spilled) spilled.emplace(lanes_in);  // once per packet, and only if needed
-          return (*spilled)[j];
-        });
-      } else {
-        closer = hit & (c.t < best.t);
-      }
-      best.t = simd::select(closer, c.t, best.t);
-      best.U = simd::select(closer, c.U, best.U);
-      best.V = simd::select(closer, c.V, best.V);
-      best.den = simd::select(closer, c.den, best.den);
-      best.prim = simd::select_int(closer, I(static_cast<std::int32_t>(p)), best.prim);
-      if constexpr (Method::reports_fan) best.fan = simd::select_int(closer, c.fan, best.fan);
-    }
-    if constexpr (exact_order<Method>) {
-      if (!spilled) spilled.emplace(lanes_in);
-      finish_exact<Method, Arch>(P, *spilled, best);
-    } else {
-      // finalize: one division per ray for u and v (0/1 on a miss)
-      best.U = best.U / best.den;
-      best.V = best.V / best.den;
-    }
+    for (std::size_t p = first; p < last; ++p) closest_step<Method, Cull, true, Arch>(P, p, rd, valid, best, spill);
+    finish_packet<Method, Arch>(P, spill, best);
   }
   return best;
 }
@@ -88,12 +117,15 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
   }
 }
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
-POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
+// The rays of a job in packets of W, each handed to trace(lanes, valid, key, any, ids, n,
+// wrote): it returns the packet's Best (or sets `any`), or sets `wrote` once it wrote the
+// rays' results itself (ids() gives their indices). The soup's packets (soup_packets below) trace every primitive;
+// the blocks model's (scene_drivers.hpp) the blocks their rays may reach.
+template <class Method, bool AnyHit, class Arch, class Trace>
+POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
   using L = lanes<Arch>;
   using M = typename L::M;
   constexpr std::size_t W = L::width;
-  const Prepared& P = *job.prims;
   const RayView& r = job.rays;
   std::uint32_t idx[W];
   // Rays of packets whose valid lanes span several buckets wait here, 256 at a time, and
@@ -109,10 +141,10 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       bucket.gather(r, ids, m);
       M any(false);
       const simd::RayLanes<Arch> lanes_in = bucket.lanes_();
-      M valid = simd::load_mask_lanes<Arch>(bucket.valid);
-      if (job.soup_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.soup_box);
-      const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, lanes_in, valid, k, any);
-      scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
+      const M valid = simd::load_mask_lanes<Arch>(bucket.valid);
+      bool wrote = false;
+      const Best<Arch> best = trace(lanes_in, valid, k, any, [&] { return ids; }, m, wrote);
+      if (!wrote) scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
     });
     pending_count = 0;
   };
@@ -156,9 +188,10 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
       if (pending_count >= pending_max) flush();
       continue;
     }
-    if (job.soup_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.soup_box);
     M any(false);
-    const Best<Arch> best = trace_packet<Method, Cull, AnyHit, Arch>(P, job.first, job.last, lanes_in, valid, key, any);
+    bool wrote = false;
+    const Best<Arch> best = trace(lanes_in, valid, key, any, [&] { return fill_idx(), idx; }, n, wrote);
+    if (wrote) continue;
     if constexpr (!AnyHit) {
       if (n == W && store_packets) {
         simd::store_unaligned_lanes<Arch>(h.t + base, best.t);
@@ -173,6 +206,18 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job) {
     scatter<Method, AnyHit, Arch>(job, best, any, idx, n);
   }
   if (pending_count) flush();
+}
+
+// Model::soup: every packet against the primitives [first, last), automatic's soup
+// after its box test.
+template <class Method, bool Cull, bool AnyHit, class Arch>
+void soup_packets(const Job& job) {
+  run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid,
+                                                int key, typename lanes<Arch>::M& any, auto&&, std::size_t,
+                                                bool&) {
+    if (job.soup_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.soup_box);
+    return trace_packet<Method, Cull, AnyHit, Arch>(*job.prims, job.first, job.last, lanes_in, valid, key, any);
+  });
 }
 
 }  // namespace polyhit::detail

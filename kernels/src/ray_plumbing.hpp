@@ -169,8 +169,20 @@ template <class Arch>
 struct Best {
   using F = typename lanes<Arch>::F;
   using I = typename lanes<Arch>::I;
+  using M = typename lanes<Arch>::M;
   F t = F(simd::inf), U = F(0.f), V = F(0.f), den = F(1.f);
   I prim = I(-1), fan = I(0);
+
+  // The lanes of `closer` take candidate c, of primitive p (and its fan triangle, Fan).
+  template <bool Fan>
+  void take(M closer, const simd::Candidate<Arch>& c, I p) {
+    t = simd::select(closer, c.t, t);
+    U = simd::select(closer, c.U, U);
+    V = simd::select(closer, c.V, V);
+    den = simd::select(closer, c.den, den);
+    prim = simd::select_int(closer, p, prim);
+    if constexpr (Fan) fan = simd::select_int(closer, c.fan, fan);
+  }
 
   // The lanes, stored for scalar access.
   struct Spilled {

@@ -151,6 +151,114 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
   });
 }
 
+// ---- Model::blocks in ray packets ----
+//
+// A packet's rays are tested against every block's box together (PacketBoxes). When they
+// reach few blocks in common, as coherent rays do, each reached block's primitives are
+// broadcast to the packet, whose lanes are the rays that may reach it (and, for the tests
+// that prune by depth, the box again with each lane's closest hit so far); otherwise each
+// ray goes its own way through the box list, as with primitive lanes. Either way every
+// lane sees every primitive it could hit, and the kernel's bits do not depend on the
+// layout, so the answers are the soup's.
+
+// A block broadcast to a packet costs about block_lanes lane-tests of primitive lanes'
+// kind (one per primitive), and a ray of its own this many more, for its set-up and its
+// result; and a scene of more blocks than packet_max_blocks goes ray by ray, since each
+// packet's pass over every box then costs more than packets save. (Both measured:
+// polyhit-bench's model/blocks cases at K = 1 to 4,096, README, "Scene models".)
+inline constexpr std::size_t ray_own_cost = 3;
+inline constexpr std::size_t packet_max_blocks = 16;
+
+template <class Method, bool Cull, bool AnyHit, class Arch>
+void run_block_packets(const Job& job) {
+  using M = typename lanes<Arch>::M;
+  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  const Blocks& S = *job.spatial;
+  const Prepared& P = *job.prims;
+  const std::size_t n = S.blocks.size();
+  if (n > packet_max_blocks) return run_blocks<Arch, Tracer>(job);
+  M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
+  const auto box_of = [&](std::size_t b, float (&lo)[3], float (&hi)[3]) {
+    for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
+  };
+  // the block's primitives, on_prim(p) for each until it returns false (-1: padding)
+  const auto prims_of = [&](std::size_t b, auto&& on_prim) {
+    const std::int32_t* pid = S.prim.data() + b * block_lanes;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(block_lanes); ++j)
+      if (pid[j] >= 0 && !on_prim(static_cast<std::size_t>(pid[j]))) return;
+  };
+  run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any,
+                                                auto&& ids, std::size_t m, bool& wrote) {
+    Best<Arch> best;
+    const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+    // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
+    // the (ray, block) pairs plus each ray's own cost. Each block adds block_lanes to the
+    // one and at most m to the other, so with a full packet (m = block_lanes) the pass
+    // stops as soon as it is lost.
+    std::size_t pairs = 0, shared = 0;
+    const std::size_t own = m * ray_own_cost;
+    bool broadcast = true;
+    for (std::size_t b = 0; b < n && broadcast; ++b) {
+      float lo[3], hi[3];
+      box_of(b, lo, hi);
+      reached[b] = boxes.reach(valid, lo, hi);
+      const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
+      pairs += static_cast<std::size_t>(lanes_in_box);
+      shared += lanes_in_box != 0;
+      if (m >= static_cast<std::size_t>(block_lanes)) broadcast = shared * block_lanes <= pairs + own;
+    }
+    if (!broadcast || shared * block_lanes > pairs + own) {
+      // incoherent: ray by ray (the tests that bucket rays give each the packet's key)
+      bool lane[lanes<Arch>::width];
+      simd::store_mask_lanes<Arch>(lane, valid);
+      const std::uint32_t* idx = ids();
+      for (std::size_t j = 0; j < m; ++j) {
+        if (!lane[j]) {  // an invalid ray (the drivers' validity rule)
+          miss_writer<AnyHit>(job)(idx[j]);
+          continue;
+        }
+        LazyTracer<Tracer> tracer(job, idx[j], Method::buckets_rays_by_axis ? key : 0);
+        trace_box_list<Arch>(job, idx[j], tracer);
+        tracer.write();
+      }
+      wrote = true;
+      return best;
+    }
+    const auto rd = Method::prepare(lanes_in, key);
+    SpillOnce<Method, Arch> spill{lanes_in};
+    M todo = valid;  // any hit: the lanes still without one
+    for (std::size_t b = 0; b < n; ++b) {
+      if constexpr (AnyHit) {
+        const M tried = reached[b] & todo;
+        if (simd::none(tried)) continue;
+        M left = tried;
+        prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
+        todo = todo & !(tried & !left);
+        if (simd::none(todo)) break;
+      } else {
+        M in = reached[b];
+        if (simd::none(in)) continue;
+        if constexpr (PacketBoxes<Method, Arch>::depth) {
+          // the box again, with each lane's segment ending past its closest hit so far
+          if (simd::any(best.t < typename lanes<Arch>::F(simd::inf))) {
+            float lo[3], hi[3];
+            box_of(b, lo, hi);
+            in = boxes.reach(in, lo, hi, boxes.limit(best.t));
+            if (simd::none(in)) continue;
+          }
+        }
+        prims_of(b, [&](std::size_t p) {
+          closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
+          return true;
+        });
+      }
+    }
+    if constexpr (AnyHit) any = valid & !todo;
+    else finish_packet<Method, Arch>(P, spill, best);
+    return best;
+  });
+}
+
 // ---- Model::embree: Embree's BVH over the same blocks ----
 
 // What Embree's leaf callback sees of a ray.
@@ -211,7 +319,8 @@ void run_method(const Job& job) {
   const auto pick = [&]<bool Cull>() {
     if (job.sink) return run_model<Arch, HitCollector<Method, Cull, Arch>>(job);
     const auto closest_or_any = [&]<bool AnyHit>() {
-      if (job.model == SceneModel::soup && !job.prim_lanes) return run_ray_packets<Method, Cull, AnyHit, Arch>(job);
+      if (!job.prim_lanes && job.model == SceneModel::soup) return soup_packets<Method, Cull, AnyHit, Arch>(job);
+      if (!job.prim_lanes && job.model == SceneModel::blocks) return run_block_packets<Method, Cull, AnyHit, Arch>(job);
       run_model<Arch, BlockTracer<Method, Cull, AnyHit, Arch>>(job);
     };
     if (job.any_hit) closest_or_any.template operator()<true>();

@@ -30,6 +30,9 @@ inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 //   soup:      every ray against every primitive (brute force; the layouts above apply).
 //   blocks:    primitives in Morton-ordered blocks of 16 with one padded box each; a ray
 //              tests the boxes in SIMD and runs the kernel only on the blocks it may hit.
+//              Up to 16 blocks, with Layout::ray_packets (automatic's choice for 16 rays
+//              or more), packets of rays that reach few blocks in common run each such
+//              block's primitives across the packet's lanes.
 //   embree:    Embree 3 builds and traverses a BVH over the same blocks (user geometry),
 //              and polyhit's kernel runs in its leaves.
 //   automatic: by primitive count, from measured crossovers (see choose_model); its soup
@@ -48,7 +51,7 @@ struct Options {
   Test test = default_test<Test>;
   Isa isa = Isa::best;
   bool cull_backfaces = false;  // when on, only front faces (d . n < 0) are hit
-  Layout layout = Layout::automatic;  // for Model::soup
+  Layout layout = Layout::automatic;  // for Model::soup, and Model::blocks up to 16 blocks
   Model model = Model::automatic;
   Fill fill = Fill::nonzero;  // polygons: PolygonTest::exact's fill rule (see Fill)
 };
@@ -65,11 +68,11 @@ std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "bl
 // blocks up to blocks_max_prims, embree beyond. automatic's soup tests each ray packet
 // against the soup's padded box first, which Model::soup, asked for by name, does not.
 // From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was the
-// fastest at K = 16 and 64 on hit-heavy and miss-heavy rays, embree at 256 on miss-heavy
-// rays (blocks 0.73x, the soup 0.37x) and 0.77-0.84x of blocks on hit-heavy ones, and
-// the fastest from 1,024; so the blocks range is empty.
+// fastest at K = 16 and 64 on hit-heavy and miss-heavy rays; at K = 256 blocks, which
+// traces ray packets there, was 1.2-1.7x embree on every workload; from 1,024 embree was
+// the fastest.
 inline constexpr std::size_t soup_max_prims = 128;
-inline constexpr std::size_t blocks_max_prims = soup_max_prims;
+inline constexpr std::size_t blocks_max_prims = 256;
 // automatic's soup tests the box from this many primitives on: below, the test costs a
 // ray packet more than the kernel it can save (0.46-0.6x at one triangle).
 inline constexpr std::size_t soup_box_min_prims = 16;

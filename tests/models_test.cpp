@@ -335,40 +335,36 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
   }
 }
 
-// Packets of parallel rays over a grid of origins, aimed along `dir` across the box
-// [lo, hi] from outside it: rays that reach the same few blocks, which the blocks model
-// broadcasts to the packet rather than trace ray by ray.
+// Bundles of 16 parallel rays (a 4 x 4 grid of origins a small fraction of the box
+// apart), each in a random direction through a random point near the box [lo, hi], from
+// outside it: rays that reach the same few blocks, which the blocks model broadcasts to
+// the packet rather than trace ray by ray.
 scenes::RaySet coherent_bundles(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t seed) {
+  using V = simd::V3<float>;
   scenes::Rng rng(seed);
   std::normal_distribution<float> g;
   std::uniform_real_distribution<float> unit(0.f, 1.f);
-  const Vec3 c{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2};
-  const float size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const auto normalized = [](V x) { return (1.f / std::sqrt(simd::dot(x, x))) * x; };
+  const V c = 0.5f * (simd::v3(lo) + simd::v3(hi)), extent = simd::v3(hi) - simd::v3(lo);
+  const float size = std::max({extent[0], extent[1], extent[2]});
   scenes::RaySet rays;
   while (rays.size() < n) {
-    Vec3 d{g(rng), g(rng), g(rng)};
-    const float len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-    d = {d.x / len, d.y / len, d.z / len};
-    // a 4 x 4 grid of origins across the bundle, spaced by a fraction of the box
-    const Vec3 e1 = std::fabs(d.x) < 0.9f ? Vec3{0.f, -d.z, d.y} : Vec3{-d.z, 0.f, d.x};
-    const float e1_len = std::sqrt(e1.x * e1.x + e1.y * e1.y + e1.z * e1.z);
-    const Vec3 u{e1.x / e1_len, e1.y / e1_len, e1.z / e1_len};
-    const Vec3 v{d.y * u.z - d.z * u.y, d.z * u.x - d.x * u.z, d.x * u.y - d.y * u.x};
+    const V d = normalized({{g(rng), g(rng), g(rng)}});
+    const V u = normalized(std::fabs(d[0]) < 0.9f ? V{{0.f, -d[2], d[1]}} : V{{-d[2], 0.f, d[0]}});
+    const V v = simd::cross(d, u);
     const float spread = size * 0.004f * (1.f + 4.f * unit(rng));
-    const Vec3 aim{c.x + size * 0.4f * g(rng), c.y + size * 0.4f * g(rng), c.z + size * 0.4f * g(rng)};
+    const V aim = c + size * 0.4f * V{{g(rng), g(rng), g(rng)}};
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
-        const float a = spread * float(i - 2), b = spread * float(j - 2);
-        const Vec3 o{aim.x + a * u.x + b * v.x - 2.f * size * d.x, aim.y + a * u.y + b * v.y - 2.f * size * d.y,
-                     aim.z + a * u.z + b * v.z - 2.f * size * d.z};
-        rays.add(o, d);
+        const V o = aim + (spread * float(i - 2)) * u + (spread * float(j - 2)) * v - (2.f * size) * d;
+        rays.add({o[0], o[1], o[2]}, {d[0], d[1], d[2]});
       }
   }
   return rays;
 }
 
 // The blocks model's ray packets (scenes of up to 16 blocks): coherent bundles take the
-// broadcast path, random rays mostly the ray-by-ray one, and both must give the soup's
+// broadcast path, rays at the surface from every side mostly the ray-by-ray one, and both must give the soup's
 // answers bit for bit, closest and any hit, for every test.
 TEST(Models, BlocksInRayPacketsMatchTheSoup) {
   for (const Cube& c : test_cubes) {

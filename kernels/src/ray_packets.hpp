@@ -119,8 +119,9 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
 
 // The rays of a job in packets of W, each handed to trace(lanes, valid, key, any, ids, n,
 // wrote): it returns the packet's Best (or sets `any`), or sets `wrote` once it wrote the
-// rays' results itself (ids() gives their indices). The soup's packets (soup_packets below) trace every primitive;
-// the blocks model's (scene_drivers.hpp) the blocks their rays may reach.
+// rays' results itself (ids() gives their indices). The soup's packets (soup_packets,
+// below) trace every primitive; the blocks model's (scene_drivers.hpp), the blocks their
+// rays may reach.
 template <class Method, bool AnyHit, class Arch, class Trace>
 POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
   using L = lanes<Arch>;

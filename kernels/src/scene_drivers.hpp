@@ -192,9 +192,10 @@ void run_block_packets(const Job& job) {
     Best<Arch> best;
     const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
     // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
-    // the (ray, block) pairs plus each ray's own cost. Each block adds block_lanes to the
-    // one and at most m to the other, so with a full packet (m = block_lanes) the pass
-    // stops as soon as it is lost.
+    // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
+    // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
+    // lost: the pass stops there.
+    static_assert(lanes<Arch>::width <= static_cast<std::size_t>(block_lanes));
     std::size_t pairs = 0, shared = 0;
     const std::size_t own = m * ray_own_cost;
     bool broadcast = true;
@@ -205,9 +206,9 @@ void run_block_packets(const Job& job) {
       const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
       pairs += static_cast<std::size_t>(lanes_in_box);
       shared += lanes_in_box != 0;
-      if (m >= static_cast<std::size_t>(block_lanes)) broadcast = shared * block_lanes <= pairs + own;
+      broadcast = shared * block_lanes <= pairs + own;
     }
-    if (!broadcast || shared * block_lanes > pairs + own) {
+    if (!broadcast) {
       // incoherent: ray by ray (the tests that bucket rays give each the packet's key)
       bool lane[lanes<Arch>::width];
       simd::store_mask_lanes<Arch>(lane, valid);

@@ -193,15 +193,18 @@ struct ExactRule {
       hit.t = z.t;
       hit.U = z.err;
     }
-    if (simd::any(unsure)) decide_lanes<Cull, Arch>(unsure, r, prim, accept, hit);
+    if (simd::any(unsure)) {
+      const simd::LaneAnswers<Arch> d = decide_lanes<Cull, Arch>(unsure, r, prim, {accept, hit.t, hit.U});
+      accept = d.accept, hit.t = d.t, hit.U = d.err;
+    }
     return accept;
   }
 
   // Lane by lane, for the lanes in `which`: exact_lane::decide.
   template <bool Cull, class Arch, class Fetch>
-  [[gnu::noinline]] static void decide_lanes(typename simd::lanes<Arch>::M which, const simd::RayLanes<Arch>& r,
-                                             const Fetch& prim, typename simd::lanes<Arch>::M& accept,
-                                             simd::Candidate<Arch>& hit) {
+  [[gnu::noinline]] static simd::LaneAnswers<Arch> decide_lanes(typename simd::lanes<Arch>::M which,
+                                                                 const simd::RayLanes<Arch>& r, const Fetch& prim,
+                                                                 simd::LaneAnswers<Arch> in) {
     constexpr std::size_t W = simd::lanes<Arch>::width;
     simd::LaneArray<Arch> plane[6];
     for (int f = 0; f < 6; ++f) plane[f] = simd::LaneArray<Arch>(prim(nx + f));
@@ -223,7 +226,7 @@ struct ExactRule {
       explicit Buffer(std::size_t n) : p(new float[n]) {}
       ~Buffer() { delete[] p; }
     } verts(v.size());
-    simd::decide_each_lane<Arch>(which, r, accept, hit, [&](const simd::ScalarRay& ray, std::size_t j) {
+    return simd::decide_each_lane<Arch>(which, r, in, [&](const simd::ScalarRay& ray, std::size_t j) {
       for (std::size_t f = 0; f < v.size(); ++f) verts.p[f] = v[f][j];
       const float nc[6] = {plane[0][j], plane[1][j], plane[2][j], plane[3][j], plane[4][j], plane[5][j]};
       return exact_lane::decide(ray, {nc, nc + 3, verts.p, count[j]}, Cull, EvenOdd);

@@ -25,22 +25,31 @@
 // layout and model.
 //
 // How. A float filter decides almost every lane; the rest go to exact_lane::decide (a
-// double filter, then GMP). The filter's bound, from Shewchuk (1997), "Adaptive Precision
-// Floating-Point Arithmetic and Fast Robust Geometric Predicates", section 4.3: a 3x3
-// determinant whose rows are rounded differences of floats, expanded by minors, is
-// within (7 + 56u) u P of exact (u = 2^-24), P its permanent (the same sum over absolute
-// values). With M at least the largest |component| of the three rounded A_i (first
-// |o|_inf + max |v|, one add; the largest itself only where that leaves a lane undecided),
-// s's permanent is at most 2 |d|_1 M^2, so |s~ - s| <= B = 2^-20 |d|_1 M^2, and
-// 2^-140 (|d|_1 + 1) more covers gradual underflow (at most 9 products, each off by
-// <= 2^-150 absolutely, then scaled by at most |d|_1). The depth uses the stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and
-// T~ = N~.A0~ are off by
+// double filter, then GMP). The filter takes the signs in Moller-Trumbore's form: with
+// A0 = v0 - o, R = d x A0, e1 = v1 - v0 and e2 = v2 - v0,
+//   s01 = e1 . R,   s20 = -(e2 . R),   s12 = N.d - s01 - s20   (N = e1 x e2),
+// which are the determinants above exactly (A1 = A0 + e1, A2 = A0 + e2, and the three
+// s sum to N.d). Its bound, in the way of Shewchuk (1997), "Adaptive Precision
+// Floating-Point Arithmetic and Fast Robust Geometric Predicates", with u = 2^-24 and
+// M >= |A0~|_inf (first |o|_inf + max |v|, one add; the largest |A0~_k| itself only where
+// that leaves a lane undecided), E >= |e1~|_1, |e2~|_1 (stored, e~ = fl(v - v0)):
+//   A0~ = fl(v0 - o) is within u |A0| of A0; then each R~_k = fl(d_i A0~_j - d_j A0~_i)
+//   is within 2u (1 + u) (|d_i| + |d_j|) M of fl's argument and u (|d_i| + |d_j|) M more
+//   of R_k, so sum_k |R~_k - R_k| <= 6.01u |d|_1 M and |R~|_inf <= (1 + 3u) |d|_1 M;
+//   the dot e~ . R~ adds 3.01u |e~|_1 |R~|_inf, e~'s own rounding u |e~|_1 |R~|_inf,
+//   and e's use of R~ for R |e|_inf 6.01u |d|_1 M. So |s01~ - s01|, |s20~ - s20| are at
+//   most 10.1u |d|_1 M E <= B = 2^-20 |d|_1 M E (16u, which also covers the roundings of
+//   B's three products), plus a floor 2^-147 (E + 1) for gradual underflow (per product at
+//   most 2^-150 absolutely: two in each R~_k, one in each term of the dot).
+//   s12~ = fl(fl(den~ - s01~) - s20~) is within B_den + 2B + 2^-22 (|den~| + |s01~| +
+//   |s20~|), B_den den~'s bound below.
+// Every product stays finite while 2^-20 |d|_1 M <= 2^100, B <= 2^100 and |den~| + |s01~| +
+// |s20~| <= 2^100; beyond, or with an infinite or NaN term, the lane is undecided. The depth uses
+// the stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and T~ = N~.A0~ are off by
 //   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
 //   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
-// plus 2^-140 each for underflow; simd/exact_depth.hpp turns them into t~'s bound. The edge bound holds without overflow,
-// which M <= 2^40 and B <= 2^100 ensure (every product stays below 2^121); an infinite
-// or NaN term fails a comparison. A lane outside them, or within its bound of a
-// decision, is decided by exact_lane.
+// plus 2^-140 each for underflow; simd/exact_depth.hpp turns them into t~'s bound. A lane
+// outside them, or within its bound of a decision, is decided by exact_lane.
 //
 // Candidates carry t~ and its bound (in Candidate::U); the drivers order two hits whose
 // bounds overlap exactly (exact_lane::compare_t) and refine the winner's t, u, v once per
@@ -63,8 +72,14 @@ namespace polyhit::triangle {
 
 struct Exact {
   // Stored per triangle: the three vertices as given (the hooks below read them), the
-  // rounded normal and its error terms (exact_lane::depth_terms).
-  enum Field { v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z, nx, ny, nz, den_err, t_err, radius, field_count };
+  // rounded normal and its error terms (exact_lane::depth_terms), max |v|, the rounded
+  // edges e1~, e2~ from v0, E = max(|e1~|_1, |e2~|_1) and the floor 2^-147 (E + 1).
+  enum Field {
+    v0x, v0y, v0z, v1x, v1y, v1z, v2x, v2y, v2z,
+    nx, ny, nz, den_err, t_err, radius,
+    e1x, e1y, e1z, e2x, e2y, e2z, e_sum, s_floor,
+    field_count
+  };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = false;
@@ -79,6 +94,14 @@ struct Exact {
     exact_lane::depth_terms(values, out + nx);
     out[radius] = 0.f;
     for (int i = 0; i < 9; ++i) out[radius] = std::fmax(out[radius], std::fabs(values[i]));
+    float l1[2] = {0.f, 0.f};
+    for (int k = 0; k < 3; ++k) {
+      out[e1x + k] = values[3 + k] - values[k], out[e2x + k] = values[6 + k] - values[k];
+      l1[0] += std::fabs(out[e1x + k]), l1[1] += std::fabs(out[e2x + k]);
+    }
+    // rounded up: each sum of three is within 2u of exact, and so is the floor's
+    out[e_sum] = std::fmax(l1[0], l1[1]) * (1.f + 0x1p-20f);
+    out[s_floor] = (out[e_sum] + 1.f) * 0x1p-147f * (1.f + 0x1p-20f);
     return 0;
   }
 
@@ -86,8 +109,7 @@ struct Exact {
   struct RayData {
     using F = typename simd::lanes<Arch>::F;
     simd::RayLanes<Arch> ray;
-    F s_scale;  // 2^-20 |d|_1: B = s_scale M^2 + s_floor
-    F s_floor;  // 2^-140 (|d|_1 + 1)
+    F s_scale;  // 2^-20 |d|_1: B = s_scale M E + the triangle's floor
     F d_max;    // |d|_inf
     F o_max;    // |o|_inf
   };
@@ -98,7 +120,7 @@ struct Exact {
     const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
     const F d_max = max(simd::abs(ray.d[0]), max(simd::abs(ray.d[1]), simd::abs(ray.d[2])));
     const F o_max = max(simd::abs(ray.o[0]), max(simd::abs(ray.o[1]), simd::abs(ray.o[2])));
-    return {ray, l1 * F(0x1p-20f), (l1 + F(1.f)) * F(0x1p-140f), d_max, o_max};
+    return {ray, l1 * F(0x1p-20f), d_max, o_max};
   }
 
   template <bool Cull, class Arch, class Fetch>
@@ -110,54 +132,61 @@ struct Exact {
     const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
     hit.t = F(simd::inf), hit.U = F(0.f);
 
-    // the vertices relative to the origin
-    simd::V3<F> a[3];
-    for (int i = 0; i < 3; ++i) a[i] = simd::fields3(prim, v0x + 3 * i) - r.o;
+    // the edge signs in Moller-Trumbore's form (see above)
+    const simd::V3<F> a0 = simd::fields3(prim, v0x) - r.o;
+    const simd::V3<F> R = simd::cross(r.d, a0);
+    const simd::V3<F> n = simd::fields3(prim, nx);
+    const F den = simd::dot(n, r.d);
+    const F s01 = simd::dot(simd::fields3(prim, e1x), R);
+    const F s20 = simd::negate(simd::dot(simd::fields3(prim, e2x), R));
+    const F s12 = den - s01 - s20;
+    const F den_bound = rd.d_max * prim(den_err) + F(0x1p-140f);
+    const F sum_abs = simd::abs(den) + simd::abs(s01) + simd::abs(s20);
 
-    // the edge signs s01, s12, s20 as d . (A_i x A_j)
-    const F s01 = simd::dot(r.d, simd::cross(a[0], a[1]));
-    const F s12 = simd::dot(r.d, simd::cross(a[1], a[2]));
-    const F s20 = simd::dot(r.d, simd::cross(a[2], a[0]));
-
-    // M, first as |o|_inf + max |v| (one add; rounding is monotone, so every |A~| is at
-    // most that), and only where that leaves a lane undecided, as the largest |A~|
+    // M, first as |o|_inf + max |v| (one add; rounding is monotone, so |A0~| is at most
+    // that), and only where that leaves a lane undecided, as |A0~|_inf itself
     F m = rd.o_max + prim(radius);
     M edges_hit, edges_miss, unsure;
     const auto classify = [&] {
-      const F bound = m * m * rd.s_scale + rd.s_floor;
-      const M in_range = (m <= F(0x1p40f)) & (bound <= F(0x1p100f));  // false for inf
-      const F nbound = simd::negate(bound);
-      const M pos = (s01 > bound) & (s12 > bound) & (s20 > bound);
-      const M neg = (s01 < nbound) & (s12 < nbound) & (s20 < nbound);
-      const M some_pos = (s01 > bound) | (s12 > bound) | (s20 > bound);
-      const M some_neg = (s01 < nbound) | (s12 < nbound) | (s20 < nbound);
+      const F dm = rd.s_scale * m;
+      const F bound = dm * prim(e_sum) + prim(s_floor);
+      const F bound12 = den_bound + (bound + bound) + sum_abs * F(0x1p-22f);
+      // false for inf and NaN; a finite den~ also keeps t~ = T~ / den~ meaningful
+      const M in_range = (dm <= F(0x1p100f)) & (bound <= F(0x1p100f)) & (sum_abs <= F(0x1p100f));
+      const F nbound = simd::negate(bound), nbound12 = simd::negate(bound12);
+      const M pos = (s01 > bound) & (s12 > bound12) & (s20 > bound);
+      const M neg = (s01 < nbound) & (s12 < nbound12) & (s20 < nbound);
+      const M some_pos = (s01 > bound) | (s12 > bound12) | (s20 > bound);
+      const M some_neg = (s01 < nbound) | (s12 < nbound12) | (s20 < nbound);
       // a front face has d.N < 0, so all three negative; a certain positive sign rules it out
       edges_hit = in_range & (Cull ? neg : (pos | neg));
       edges_miss = in_range & (Cull ? some_pos : (some_pos & some_neg));
       unsure = valid & !edges_hit & !edges_miss;
     };
+    const auto tighten = [&] { m = max(simd::abs(a0[0]), max(simd::abs(a0[1]), simd::abs(a0[2]))); };
     classify();
+    bool tight = false;
     if (simd::any(unsure)) {
-      m = F(0.f);
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) m = max(m, simd::abs(a[i][k]));
+      tighten(), tight = true;
       classify();
     }
     M accept = valid & edges_hit;
 
     if (simd::any(accept)) {
       // depth: t~ = T~ / den~ and its bound (see above)
-      const simd::V3<F> n = simd::fields3(prim, nx);
-      const F T = simd::dot(n, a[0]);
-      const F den = simd::dot(n, r.d);
-      const simd::ExactDepth<Arch> z =
-          simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), rd.d_max * prim(den_err) + F(0x1p-140f), r);
+      const F T = simd::dot(n, a0);
+      const auto depth = [&] { return simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), den_bound, r); };
+      simd::ExactDepth<Arch> z = depth();
+      if (!tight && simd::any(accept & !(z.sure & (z.inside | z.outside)))) tighten(), z = depth();
       unsure = unsure | (accept & !(z.sure & (z.inside | z.outside)));
       accept = accept & z.sure & z.inside;
       hit.t = z.t;
       hit.U = z.err;
     }
-    if (simd::any(unsure)) decide_lanes<Cull, Arch>(unsure, r, prim, accept, hit);
+    if (simd::any(unsure)) {
+      const simd::LaneAnswers<Arch> d = decide_lanes<Cull, Arch>(unsure, r, prim, {accept, hit.t, hit.U});
+      accept = d.accept, hit.t = d.t, hit.U = d.err;
+    }
     hit.V = F(0.f);
     hit.den = F(1.f);
     return accept;
@@ -166,12 +195,12 @@ struct Exact {
   // Lane by lane, for the lanes in `which`: exact_lane::decide. Rare on any but
   // adversarial rays, and kept out of the loop it would otherwise be flattened into.
   template <bool Cull, class Arch, class Fetch>
-  [[gnu::noinline]] static void decide_lanes(typename simd::lanes<Arch>::M which, const simd::RayLanes<Arch>& r,
-                                             const Fetch& prim, typename simd::lanes<Arch>::M& accept,
-                                             simd::Candidate<Arch>& hit) {
+  [[gnu::noinline]] static simd::LaneAnswers<Arch> decide_lanes(typename simd::lanes<Arch>::M which,
+                                                                 const simd::RayLanes<Arch>& r, const Fetch& prim,
+                                                                 simd::LaneAnswers<Arch> in) {
     simd::LaneArray<Arch> v[9];
     for (int f = 0; f < 9; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
-    simd::decide_each_lane<Arch>(which, r, accept, hit, [&](const simd::ScalarRay& ray, std::size_t j) {
+    return simd::decide_each_lane<Arch>(which, r, in, [&](const simd::ScalarRay& ray, std::size_t j) {
       float tri[9];
       for (int f = 0; f < 9; ++f) tri[f] = v[f][j];
       return exact_lane::decide(ray, tri, Cull);

@@ -5,13 +5,32 @@
 // with the correctly rounded t, u, v, which is unique: the same bits on every ISA.
 #pragma once
 
+#include <bit>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
 
 namespace polyhit::triangle {
+
+// exact_lane::round_certified's answer, inline for a nonzero finite rounding (its
+// neighbours are the magnitude's bits -+ 1, so the midpoints need no call); 0, inf and
+// NaN go to it. Three per final hit: out of line, they cost a K = 16 packet of hits
+// about a seventh of its time.
+inline bool round_certified(double x, double err, float& out) {
+  const float f = static_cast<float>(x);
+  const std::uint32_t b = std::bit_cast<std::uint32_t>(std::fabs(f));
+  if (b - 1u >= 0x7f7fffffu) [[unlikely]]
+    return exact_lane::round_certified(x, err, out);
+  // |f|'s midpoints with its neighbours; x has f's sign, so compare magnitudes
+  const double a = std::fabs(double(f)), ax = std::fabs(x);
+  const double below = (a + double(std::bit_cast<float>(b - 1))) / 2, above = (a + double(std::bit_cast<float>(b + 1))) / 2;
+  out = f;
+  return (ax - err > below) & (ax + err < above);
+}
 
 // Lanes i < n with heads[i] non-null: the triangle heads[i][0..8] hit by rays[i].
 template <class Arch>
@@ -67,9 +86,8 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
       for (std::size_t j = 0; j < L && b + j < n; ++j) {
         const std::size_t i = b + j;
         if (!heads[i]) continue;
-        if (okd[j] != 0 && exact_lane::round_certified(qt[j], et[j], t[i]) &
-                               exact_lane::round_certified(qu[j], eu[j], u[i]) &
-                               exact_lane::round_certified(qv[j], ev[j], v[i]))
+        if (okd[j] != 0 && round_certified(qt[j], et[j], t[i]) & round_certified(qu[j], eu[j], u[i]) &
+                               round_certified(qv[j], ev[j], v[i]))
           continue;
         exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
       }

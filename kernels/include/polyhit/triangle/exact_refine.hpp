@@ -50,46 +50,59 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
       return abs(x[0]) * (abs(y[1] * z[2]) + abs(y[2] * z[1])) + abs(x[1]) * (abs(y[2] * z[0]) + abs(y[0] * z[2])) +
              abs(x[2]) * (abs(y[0] * z[1]) + abs(y[1] * z[0]));
     };
-    for (std::size_t b = 0; b < n; b += L) {
-      // lane j: o (0..2), d (3..5), v0, v1, v2 (6..14); zeros where there is no hit
-      alignas(64) double in[15][L] = {};
-      for (std::size_t j = 0; j < L && b + j < n; ++j) {
-        const std::size_t i = b + j;
-        if (!heads[i]) continue;
-        for (int k = 0; k < 3; ++k) in[k][j] = rays[i].o[k], in[3 + k][j] = rays[i].d[k];
-        for (int f = 0; f < 9; ++f) in[6 + f][j] = heads[i][f];
-      }
-      D o[3], d[3], a[3][3], e1[3], e2[3];
-      for (int k = 0; k < 3; ++k) {
-        o[k] = D::load_aligned(in[k]), d[k] = D::load_aligned(in[3 + k]);
-        const D v0 = D::load_aligned(in[6 + k]), v1 = D::load_aligned(in[9 + k]), v2 = D::load_aligned(in[12 + k]);
-        a[0][k] = v0 - o[k], a[1][k] = v1 - o[k], a[2][k] = v2 - o[k];
-        e1[k] = v1 - v0, e2[k] = v2 - v0;
-      }
-      // refine's Frame (s[0], s[2], T, den) and Bounds
-      const D s0 = det3(a[0], a[1], d), s2 = det3(a[2], a[0], d), T = det3(e1, e2, a[0]), den = det3(e1, e2, d);
-      const D s0_err = D(det_bound) * permanent3(a[0], a[1], d), s2_err = D(det_bound) * permanent3(a[2], a[0], d);
-      const D T_err = D(det_bound) * permanent3(e1, e2, a[0]), den_err = D(det_bound) * permanent3(e1, e2, d);
-      // exact_arith's Divisor and certified_quotient
-      const D inv = D(1.0) / den, ainv = xsimd::abs(inv);
-      const D rel = den_err * ainv;
-      const auto ok = D(2.0) * den_err < xsimd::abs(den);
-      const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
-        const D x = num * inv;
-        const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
-        x.store_aligned(q), e.store_aligned(err);
-      };
-      alignas(64) double qt[L], et[L], qu[L], eu[L], qv[L], ev[L];
-      quotient(T, T_err, qt, et), quotient(s2, s2_err, qu, eu), quotient(s0, s0_err, qv, ev);
-      alignas(64) double okd[L];
-      xsimd::select(ok, D(1.0), D(0.0)).store_aligned(okd);
-      for (std::size_t j = 0; j < L && b + j < n; ++j) {
-        const std::size_t i = b + j;
-        if (!heads[i]) continue;
-        if (okd[j] != 0 && round_certified(qt[j], et[j], t[i]) & round_certified(qu[j], eu[j], u[i]) &
-                               round_certified(qv[j], ev[j], v[i]))
+    // Up to 16 lanes at a time, all filled before any is loaded: the loads of a batch wait
+    // for its scalar stores to reach the cache, and the later batches' stores overlap that.
+    constexpr std::size_t chunk = 16, batches = (chunk + L - 1) / L;
+    for (std::size_t c = 0; c < n; c += chunk) {
+      // lane j of batch q: o (0..2), d (3..5), v0, v1, v2 (6..14); zeros where there is no hit
+      alignas(64) double in_all[batches][15][L];
+      bool some[batches] = {};
+      for (std::size_t i = c; i < n && i < c + chunk; ++i) some[(i - c) / L] |= heads[i] != nullptr;
+      for (std::size_t i = c; i < c + batches * L; ++i) {
+        const std::size_t q = (i - c) / L, j = (i - c) % L;
+        if (!some[q]) continue;
+        if (i >= n || !heads[i]) {
+          for (int f = 0; f < 15; ++f) in_all[q][f][j] = 0.0;
           continue;
-        exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
+        }
+        for (int k = 0; k < 3; ++k) in_all[q][k][j] = rays[i].o[k], in_all[q][3 + k][j] = rays[i].d[k];
+        for (int f = 0; f < 9; ++f) in_all[q][6 + f][j] = heads[i][f];
+      }
+      for (std::size_t b = c; b < n && b < c + chunk; b += L) {
+        if (!some[(b - c) / L]) continue;  // no hit in these lanes
+        const auto& in = in_all[(b - c) / L];
+        D o[3], d[3], a[3][3], e1[3], e2[3];
+        for (int k = 0; k < 3; ++k) {
+          o[k] = D::load_aligned(in[k]), d[k] = D::load_aligned(in[3 + k]);
+          const D v0 = D::load_aligned(in[6 + k]), v1 = D::load_aligned(in[9 + k]), v2 = D::load_aligned(in[12 + k]);
+          a[0][k] = v0 - o[k], a[1][k] = v1 - o[k], a[2][k] = v2 - o[k];
+          e1[k] = v1 - v0, e2[k] = v2 - v0;
+        }
+        // refine's Frame (s[0], s[2], T, den) and Bounds
+        const D s0 = det3(a[0], a[1], d), s2 = det3(a[2], a[0], d), T = det3(e1, e2, a[0]), den = det3(e1, e2, d);
+        const D s0_err = D(det_bound) * permanent3(a[0], a[1], d), s2_err = D(det_bound) * permanent3(a[2], a[0], d);
+        const D T_err = D(det_bound) * permanent3(e1, e2, a[0]), den_err = D(det_bound) * permanent3(e1, e2, d);
+        // exact_arith's Divisor and certified_quotient
+        const D inv = D(1.0) / den, ainv = xsimd::abs(inv);
+        const D rel = den_err * ainv;
+        const auto ok = D(2.0) * den_err < xsimd::abs(den);
+        const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
+          const D x = num * inv;
+          const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
+          x.store_aligned(q), e.store_aligned(err);
+        };
+        alignas(64) double qt[L], et[L], qu[L], eu[L], qv[L], ev[L];
+        quotient(T, T_err, qt, et), quotient(s2, s2_err, qu, eu), quotient(s0, s0_err, qv, ev);
+        alignas(64) double okd[L];
+        xsimd::select(ok, D(1.0), D(0.0)).store_aligned(okd);
+        for (std::size_t j = 0; j < L && b + j < n; ++j) {
+          const std::size_t i = b + j;
+          if (!heads[i]) continue;
+          if (okd[j] != 0 && round_certified(qt[j], et[j], t[i]) & round_certified(qu[j], eu[j], u[i]) &
+                                 round_certified(qv[j], ev[j], v[i]))
+            continue;
+          exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
+        }
       }
     }
   }

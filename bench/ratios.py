@@ -71,7 +71,9 @@ def roofline(rows):
     if not pipes:
         return {}
     names = {"add": "add", "mul": "mul", "fma": "fma", "add_mul": "add and mul, alternating",
-             "cmp_blend": "compare into a mask, then blend (both counted)", "permute": "permute"}
+             "cmp_blend": "compare into a mask, then blend (both counted)", "permute": "permute",
+             "mul_cmp": "mul, and compare then blend, alternating (all counted)",
+             "add_cmp": "add, and compare then blend, alternating (all counted)"}
     order = [op for op in names if op in pipes] + sorted(op for op in pipes if op not in names)
     out = {"pace": ("the core's pace: independent chains of one 16-lane op (G ops/s)",
                     ["op", "G ops/s"], [[names.get(op, op), f"{pipes[op] / 1e9:.2f}"] for op in order])}

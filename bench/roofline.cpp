@@ -16,6 +16,8 @@ const char* to_string(Pipe p) {
     case Pipe::add_mul: return "add_mul";
     case Pipe::cmp_blend: return "cmp_blend";
     case Pipe::permute: return "permute";
+    case Pipe::mul_cmp: return "mul_cmp";
+    case Pipe::add_cmp: return "add_cmp";
   }
   return "?";
 }
@@ -27,6 +29,7 @@ constexpr int chains = 24;
 
 template <class Step>
 float run_chains(std::uint64_t rounds, Step&& step) {
+  // (step(x, i) with i known at compile time once unrolled, so alternating kinds cost no branch)
   __m512 x[chains];
   for (int i = 0; i < chains; ++i) x[i] = _mm512_set1_ps(1.f + 0x1p-20f * float(i));
   for (std::uint64_t r = 0; r < rounds; ++r)
@@ -60,6 +63,17 @@ PipeRun pipe_ops(Pipe p, std::uint64_t rounds) {
     case Pipe::permute:
       sum = run_chains(rounds, [&](__m512 x, int) { return _mm512_permutexvar_ps(perm, x); });
       break;
+    // Half the chains multiply (or add), half compare into a mask and blend with it; the
+    // kernels' compares are masked compares, whose mask chains are the same ops.
+    case Pipe::mul_cmp:
+    case Pipe::add_cmp: {
+      const bool mul = p == Pipe::mul_cmp;
+      sum = run_chains(rounds, [&](__m512 x, int i) {
+        if (i % 2) return mul ? _mm512_mul_ps(x, b) : _mm512_add_ps(x, c);
+        return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(x, a, _CMP_LT_OQ), x, b);
+      });
+      return {rounds * (chains / 2) * 3, sum};  // per pair of chains: one op, a compare and a blend
+    }
   }
   return {rounds * chains * ops, sum};
 }

@@ -11,9 +11,11 @@
 
 namespace polyhit::bench::roofline {
 
-// Independent chains of one kind of 16-lane op.
-enum class Pipe { add, mul, fma, add_mul, cmp_blend, permute };
-inline constexpr Pipe all_pipes[] = {Pipe::add, Pipe::mul, Pipe::fma, Pipe::add_mul, Pipe::cmp_blend, Pipe::permute};
+// Independent chains of one kind of 16-lane op, or of two kinds alternating (which says
+// whether they share pipes: two kinds on disjoint pipes add up).
+enum class Pipe { add, mul, fma, add_mul, cmp_blend, permute, mul_cmp, add_cmp };
+inline constexpr Pipe all_pipes[] = {Pipe::add,       Pipe::mul,     Pipe::fma,     Pipe::add_mul,
+                                     Pipe::cmp_blend, Pipe::permute, Pipe::mul_cmp, Pipe::add_cmp};
 const char* to_string(Pipe p);
 
 struct PipeRun {

@@ -74,6 +74,11 @@ struct MollerTrumbore {
     valid = valid & (abs_den > guard);
     // d . G > 0 is a front face (d . n < 0 with n = (v1-v0) x (v2-v0) = -G).
     if constexpr (Cull) valid = valid & (den > F(0.f));
+    // No lane inside: skip the division (the lanes' answers are the same either way).
+    if (simd::none(valid)) {
+      hit = {};
+      return valid;
+    }
 
     F t = simd::xorsign(simd::dot(c, g), den) / abs_den;
     // Near-grazing band, 2^-16 to 2^-10 rad (a factor 2^6 of the guard, exact): t may err

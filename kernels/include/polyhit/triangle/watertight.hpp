@@ -86,6 +86,11 @@ struct Watertight {
     const F det = U + V + W;
     valid = valid & inside & (simd::abs(det) <= F(simd::max_float));
     if constexpr (Cull) valid = valid & (det > zero);
+    // No lane inside: skip the depth and its division (the same answers either way).
+    if (simd::none(valid)) {
+      hit = {};
+      return valid;
+    }
 
     // calculate scaled z-coordinates of the vertices and the hit distance
     const F T = U * (rd.sz * Akz) + V * (rd.sz * Bkz) + W * (rd.sz * Ckz);

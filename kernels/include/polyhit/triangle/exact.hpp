@@ -41,14 +41,17 @@
 //   most 10.1u |d|_1 M E <= B = 2^-20 |d|_1 M E (16u, which also covers the roundings of
 //   B's three products), plus a floor 2^-147 (E + 1) for gradual underflow (per product at
 //   most 2^-150 absolutely: two in each R~_k, one in each term of the dot).
-//   s12~ = fl(fl(den~ - s01~) - s20~) is within B_den + 2B + 2^-22 (|den~| + |s01~| +
-//   |s20~|), B_den den~'s bound below.
-// Every product stays finite while 2^-20 |d|_1 M <= 2^100, B <= 2^100 and |den~| + |s01~| +
-// |s20~| <= 2^100; beyond, or with an infinite or NaN term, the lane is undecided. The depth uses
-// the stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and T~ = N~.A0~ are off by
+//   s12~ = fl(fl(den~ - s01~) - s20~) is within den~'s bound below, 2B, and its own two
+//   roundings, 2.01u (|den~| + |s01~| + |s20~|); with |s~| <= (1 + 7u) |d|_1 M E that is
+//   at most 0.26 B + 2.01u (1 + 3u) |d|_inf |N~|_1, and G below holds the last term. So
+//   2.5 B + |d|_inf G bounds s12's error (the 2.5 also covers the roundings of the sum).
+// Every product stays finite while 2^-20 |d|_1 M <= 2^100, B <= 2^100 and |den~| <= 2^100;
+// beyond, or with an infinite or NaN term, the lane is undecided. The depth uses the
+// stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and T~ = N~.A0~ are off by
 //   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
 //   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
-// plus 2^-140 each for underflow; simd/exact_depth.hpp turns them into t~'s bound. A lane
+// plus 2^-140 each for underflow (G stored with 2^-22 |N~|_1 more, for s12 above);
+// simd/exact_depth.hpp turns them into t~'s bound. A lane
 // outside them, or within its bound of a decision, is decided by exact_lane.
 //
 // Candidates carry t~ and its bound (in Candidate::U); the drivers order two hits whose
@@ -92,6 +95,9 @@ struct Exact {
     const float values[9] = {p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
     for (int i = 0; i < 9; ++i) out[i] = values[i];
     exact_lane::depth_terms(values, out + nx);
+    // G, widened by s12's roundings (see above); rounded up, as its terms were
+    const float n1 = std::fabs(out[nx]) + std::fabs(out[ny]) + std::fabs(out[nz]);
+    out[den_err] = (out[den_err] + 0x1p-22f * n1) * (1.f + 0x1p-20f);
     out[radius] = 0.f;
     for (int i = 0; i < 9; ++i) out[radius] = std::fmax(out[radius], std::fabs(values[i]));
     float l1[2] = {0.f, 0.f};
@@ -141,7 +147,7 @@ struct Exact {
     const F s20 = simd::negate(simd::dot(simd::fields3(prim, e2x), R));
     const F s12 = den - s01 - s20;
     const F den_bound = rd.d_max * prim(den_err) + F(0x1p-140f);
-    const F sum_abs = simd::abs(den) + simd::abs(s01) + simd::abs(s20);
+    const F abs_den = simd::abs(den);
 
     // M, first as |o|_inf + max |v| (one add; rounding is monotone, so |A0~| is at most
     // that), and only where that leaves a lane undecided, as |A0~|_inf itself
@@ -150,9 +156,9 @@ struct Exact {
     const auto classify = [&] {
       const F dm = rd.s_scale * m;
       const F bound = dm * prim(e_sum) + prim(s_floor);
-      const F bound12 = den_bound + (bound + bound) + sum_abs * F(0x1p-22f);
+      const F bound12 = bound * F(2.5f) + den_bound;
       // false for inf and NaN; a finite den~ also keeps t~ = T~ / den~ meaningful
-      const M in_range = (dm <= F(0x1p100f)) & (bound <= F(0x1p100f)) & (sum_abs <= F(0x1p100f));
+      const M in_range = (dm <= F(0x1p100f)) & (bound <= F(0x1p100f)) & (abs_den <= F(0x1p100f));
       const F nbound = simd::negate(bound), nbound12 = simd::negate(bound12);
       const M pos = (s01 > bound) & (s12 > bound12) & (s20 > bound);
       const M neg = (s01 < nbound) & (s12 < nbound12) & (s20 < nbound);

@@ -63,8 +63,8 @@ PipeRun pipe_ops(Pipe p, std::uint64_t rounds) {
     case Pipe::permute:
       sum = run_chains(rounds, [&](__m512 x, int) { return _mm512_permutexvar_ps(perm, x); });
       break;
-    // Half the chains multiply (or add), half compare into a mask and blend with it; the
-    // kernels' compares are masked compares, whose mask chains are the same ops.
+    // Half the chains multiply (or add), half compare into a mask and blend with it, as
+    // the kernels' compares feed masks that select results.
     case Pipe::mul_cmp:
     case Pipe::add_cmp: {
       const bool mul = p == Pipe::mul_cmp;

@@ -364,8 +364,8 @@ scenes::RaySet coherent_bundles(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t s
 }
 
 // The blocks model's ray packets (scenes of up to 16 blocks): coherent bundles take the
-// broadcast path, rays at the surface from every side mostly the ray-by-ray one, and both must give the soup's
-// answers bit for bit, closest and any hit, for every test.
+// broadcast path, rays at the surface from every side mostly the ray-by-ray one, and both
+// must give the soup's answers bit for bit, closest and any hit, for every test.
 TEST(Models, BlocksInRayPacketsMatchTheSoup) {
   for (const Cube& c : test_cubes) {
     SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));

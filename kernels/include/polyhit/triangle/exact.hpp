@@ -51,8 +51,8 @@
 //   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
 //   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
 // plus 2^-140 each for underflow (G stored with 2^-22 |N~|_1 more, for s12 above);
-// simd/exact_depth.hpp turns them into t~'s bound. A lane
-// outside them, or within its bound of a decision, is decided by exact_lane.
+// simd/exact_depth.hpp turns them into t~'s bound. A lane outside them, or within its
+// bound of a decision, is decided by exact_lane.
 //
 // Candidates carry t~ and its bound (in Candidate::U); the drivers order two hits whose
 // bounds overlap exactly (exact_lane::compare_t) and refine the winner's t, u, v once per
@@ -183,8 +183,9 @@ struct Exact {
       const F T = simd::dot(n, a0);
       const auto depth = [&] { return simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), den_bound, r); };
       simd::ExactDepth<Arch> z = depth();
-      if (!tight && simd::any(accept & !(z.sure & (z.inside | z.outside)))) tighten(), z = depth();
-      unsure = unsure | (accept & !(z.sure & (z.inside | z.outside)));
+      const auto undecided = [&] { return accept & !(z.sure & (z.inside | z.outside)); };
+      if (!tight && simd::any(undecided())) tighten(), z = depth();
+      unsure = unsure | undecided();
       accept = accept & z.sure & z.inside;
       hit.t = z.t;
       hit.U = z.err;

@@ -19,8 +19,10 @@ namespace polyhit::triangle {
 // exact_lane::round_certified's answer, inline for a nonzero finite rounding (its
 // neighbours are the magnitude's bits -+ 1, so the midpoints need no call); 0, inf and
 // NaN go to it. Three per final hit: out of line, they cost a K = 16 packet of hits
-// about a seventh of its time.
-inline bool round_certified(double x, double err, float& out) {
+// about a seventh of its time. (Internal linkage, as simd/lanes.hpp explains: each ISA's
+// translation unit keeps its own copy.)
+namespace {
+[[maybe_unused]] inline bool round_certified(double x, double err, float& out) {
   const float f = static_cast<float>(x);
   const std::uint32_t b = std::bit_cast<std::uint32_t>(std::fabs(f));
   if (b - 1u >= 0x7f7fffffu) [[unlikely]]
@@ -31,6 +33,7 @@ inline bool round_certified(double x, double err, float& out) {
   out = f;
   return (ax - err > below) & (ax + err < above);
 }
+}  // namespace
 
 // Lanes i < n with heads[i] non-null: the triangle heads[i][0..8] hit by rays[i].
 template <class Arch>

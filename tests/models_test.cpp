@@ -385,6 +385,27 @@ TEST(Models, BlocksInRayPacketsMatchTheSoup) {
   }
 }
 
+// Scenes of more than 16 blocks in ray packets: each packet's rays are tested against the
+// scene's box first, and those that may reach it go through the blocks' box list or
+// Embree's BVH one by one. Rays at the surface, along its faces and just outside it must
+// give the soup's answers bit for bit.
+TEST(Models, ModelsTestTheScenesBoxFirstAndLoseNoHit) {
+  for (const Cube& c : test_cubes) {
+    SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
+    const scenes::Mesh m = tiled_box(c.lo, c.hi, 6);
+    const TriangleSoup tris(m.positions, m.offsets, m.indices);
+    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+    // 216 quads and 432 triangles: more blocks of 16 than the blocks model broadcasts
+    ASSERT_GT(quads.size(), 16u * 12u);
+    const scenes::RaySet rays = rays_at_the_box(c.lo, c.hi, scaled(3000), 41);
+    for (Model model : {Model::blocks, Model::embree}) {
+      SCOPED_TRACE(std::string(to_string(model)));
+      for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, model);
+      for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, model);
+    }
+  }
+}
+
 TEST(Models, BytesPerPrimitiveCountEachModel) {
   const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
   const TriangleSoup soup(m.positions, m.indices);

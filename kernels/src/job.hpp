@@ -51,9 +51,10 @@ struct Job {
   bool keep_closer = false;
   HitSink* sink = nullptr;  // all hits (all_hits.hpp), rather than the closest or any
   bool even_odd = false;    // Fill::even_odd, for the polygon tests that read it (Method::EvenOdd)
-  // Model::automatic's soup in ray packets: the soup's padded box, which a packet's rays
-  // are tested against before the kernel (soup_box.hpp); null for brute force
-  const SceneBox* soup_box = nullptr;
+  // Ray packets of automatic's soup and of the blocks and embree models: the soup's
+  // padded box, which a packet's rays are tested against first (soup_box.hpp); null for
+  // brute force
+  const SceneBox* scene_box = nullptr;
 };
 
 // Run a job with the kernels of one architecture. The per-ISA translation units

@@ -216,7 +216,7 @@ void soup_packets(const Job& job) {
   run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid,
                                                 int key, typename lanes<Arch>::M& any, auto&&, std::size_t,
                                                 bool&) {
-    if (job.soup_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.soup_box);
+    if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
     return trace_packet<Method, Cull, AnyHit, Arch>(*job.prims, job.first, job.last, lanes_in, valid, key, any);
   });
 }

@@ -151,6 +151,44 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
   });
 }
 
+// The rays of a packet one at a time: trace(i, tracer) for each lane of `valid` (ray
+// idx[j] of lane j; the tests that bucket rays give each the packet's key), and a miss
+// for the other lanes of the m in the packet (invalid rays, or rays that cannot reach the
+// scene's box).
+template <class Tracer, class Arch, class Trace>
+void trace_lanes_alone(const Job& job, typename lanes<Arch>::M valid, const std::uint32_t* idx, std::size_t m,
+                       int key, Trace&& trace) {
+  bool lane[lanes<Arch>::width];
+  simd::store_mask_lanes<Arch>(lane, valid);
+  for (std::size_t j = 0; j < m; ++j) {
+    if (!lane[j]) {
+      miss_writer<Tracer::any_hit>(job)(idx[j]);
+      continue;
+    }
+    LazyTracer<Tracer> tracer(job, idx[j], Tracer::Method::buckets_rays_by_axis ? key : 0);
+    trace(idx[j], tracer);
+    tracer.write();
+  }
+}
+
+// A model's rays in packets that first test the scene's box together (job.scene_box):
+// a packet with no ray left writes its misses by packet stores, and the rest go one at a
+// time through trace(i, tracer). Miss-heavy rays then cost a box test per packet, not
+// each its own set-up.
+template <class Method, bool Cull, bool AnyHit, class Arch, class Trace>
+void scene_box_packets(const Job& job, Trace&& trace) {
+  using M = typename lanes<Arch>::M;
+  run_ray_packets<Method, AnyHit, Arch>(
+      job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M&, auto&& ids, std::size_t m, bool& wrote) {
+        if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+        if (simd::any(valid)) {
+          trace_lanes_alone<BlockTracer<Method, Cull, AnyHit, Arch>, Arch>(job, valid, ids(), m, key, trace);
+          wrote = true;
+        }
+        return Best<Arch>{};  // no ray can hit: every lane's miss
+      });
+}
+
 // ---- Model::blocks in ray packets ----
 //
 // A packet's rays are tested against every block's box together (PacketBoxes). When they
@@ -176,7 +214,8 @@ void run_block_packets(const Job& job) {
   const Blocks& S = *job.spatial;
   const Prepared& P = *job.prims;
   const std::size_t n = S.blocks.size();
-  if (n > packet_max_blocks) return run_blocks<Arch, Tracer>(job);
+  const auto box_list = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job, i, tracer); };
+  if (n > packet_max_blocks) return scene_box_packets<Method, Cull, AnyHit, Arch>(job, box_list);
   M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
   const auto box_of = [&](std::size_t b, float (&lo)[3], float (&hi)[3]) {
     for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
@@ -191,6 +230,11 @@ void run_block_packets(const Job& job) {
                                                 auto&& ids, std::size_t m, bool& wrote) {
     Best<Arch> best;
     const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+    // the scene's box first, when it saves more than one box test
+    if (job.scene_box && n > 1) {
+      valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
+      if (simd::none(valid)) return best;
+    }
     // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
     // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
     // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
@@ -209,19 +253,8 @@ void run_block_packets(const Job& job) {
       broadcast = shared * block_lanes <= pairs + own;
     }
     if (!broadcast) {
-      // incoherent: ray by ray (the tests that bucket rays give each the packet's key)
-      bool lane[lanes<Arch>::width];
-      simd::store_mask_lanes<Arch>(lane, valid);
-      const std::uint32_t* idx = ids();
-      for (std::size_t j = 0; j < m; ++j) {
-        if (!lane[j]) {  // an invalid ray (the drivers' validity rule)
-          miss_writer<AnyHit>(job)(idx[j]);
-          continue;
-        }
-        LazyTracer<Tracer> tracer(job, idx[j], Method::buckets_rays_by_axis ? key : 0);
-        trace_box_list<Arch>(job, idx[j], tracer);
-        tracer.write();
-      }
+      // incoherent: ray by ray
+      trace_lanes_alone<Tracer, Arch>(job, valid, ids(), m, key, box_list);
       wrote = true;
       return best;
     }
@@ -280,26 +313,37 @@ struct EmbreeLeaf {
   }
 };
 
+// Ray i through Embree's BVH.
+template <class Arch, class Tracer>
+void trace_embree(const Job& job, std::size_t i, LazyTracer<Tracer>& tracer) {
+  const RayView& r = job.rays;
+  if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > bvh_origin_limit * job.extent || !bvh_covers(*job.bvh)) {
+    // beyond what the BVH's pad covers, or a scene too big for Embree (embree_bvh.hpp)
+    return trace_box_list<Arch>(job, i, tracer);
+  }
+  const CullSegment<typename Tracer::Method> segment(job, i);
+  EmbreeLeaf<Tracer> leaf{tracer, segment};
+  const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
+  const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
+  bvh_trace(*job.bvh, &EmbreeLeaf<Tracer>::call, &leaf, org, dir, segment.tnear, segment.limit(simd::inf),
+            Tracer::any_hit);
+}
+
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_embree(const Job& job) {
-  const RayView& r = job.rays;
-  const float origin_limit = bvh_origin_limit * job.extent;
-  const bool covers = bvh_covers(*job.bvh);
   for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
     LazyTracer<Tracer> tracer(job, i, key);
-    if (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) > origin_limit || !covers) {
-      // beyond what the BVH's pad covers, or a scene too big for Embree (embree_bvh.hpp)
-      trace_box_list<Arch>(job, i, tracer);
-    } else {
-      const CullSegment<typename Tracer::Method> segment(job, i);
-      EmbreeLeaf<Tracer> leaf{tracer, segment};
-      const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
-      const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
-      bvh_trace(*job.bvh, &EmbreeLeaf<Tracer>::call, &leaf, org, dir, segment.tnear, segment.limit(simd::inf),
-                Tracer::any_hit);
-    }
+    trace_embree<Arch>(job, i, tracer);
     tracer.write();
   });
+}
+
+// Ray packets: the scene's box per packet, then Embree ray by ray.
+template <class Method, bool Cull, bool AnyHit, class Arch>
+POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
+  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  scene_box_packets<Method, Cull, AnyHit, Arch>(
+      job, [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_embree<Arch>(job, i, tracer); });
 }
 
 // One tracer through the job's model. The soup's ray packets are the closest/any-hit
@@ -322,6 +366,7 @@ void run_method(const Job& job) {
     const auto closest_or_any = [&]<bool AnyHit>() {
       if (!job.prim_lanes && job.model == SceneModel::soup) return soup_packets<Method, Cull, AnyHit, Arch>(job);
       if (!job.prim_lanes && job.model == SceneModel::blocks) return run_block_packets<Method, Cull, AnyHit, Arch>(job);
+      if (!job.prim_lanes && job.model == SceneModel::embree) return run_embree_packets<Method, Cull, AnyHit, Arch>(job);
       run_model<Arch, BlockTracer<Method, Cull, AnyHit, Arch>>(job);
     };
     if (job.any_hit) closest_or_any.template operator()<true>();

@@ -119,12 +119,13 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
                   leaf.active,
                   sink};
   job.even_odd = options.fill == Fill::even_odd;
-  // automatic's soup: ray packets first test the soup's box (soup_box.hpp); Model::soup,
-  // asked for by name, stays brute force
-  if (options.model == Model::automatic && model == Model::soup && !leaf.active && !sink &&
-      soup.size() >= soup_box_min_prims) {
+  // ray packets first test the soup's box (soup_box.hpp): automatic's soup, and the
+  // blocks and embree models; Model::soup, asked for by name, stays brute force
+  const bool box_first = model == Model::soup ? options.model == Model::automatic && soup.size() >= soup_box_min_prims
+                                              : layout == Layout::ray_packets;
+  if (box_first && !leaf.active && !sink) {
     const SceneBox& box = scene_box_of(cache_of(soup));
-    if (!box.empty) job.soup_box = &box;
+    if (!box.empty) job.scene_box = &box;
   }
   if (model != Model::soup) {
     const auto& spatial = spatial_model(soup, options.test, model);

@@ -335,6 +335,47 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
   }
 }
 
+// Packets that few of their rays reach: automatic's soup traces those rays alone, in
+// primitive lanes, and must still give the brute-force soup's answers. Each ray at the box
+// (rays_at_the_box) is followed by three that start outside it and head away from its
+// centre, so that they never enter it.
+TEST(Models, AutomaticsSoupTracesTheFewRaysThatReachItAlone) {
+  for (const Cube& c : test_cubes) {
+    SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
+    const scenes::Mesh m = tiled_box(c.lo, c.hi, 3);
+    const TriangleSoup tris(m.positions, m.offsets, m.indices);
+    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+    for (std::size_t size : {tris.size(), quads.size()}) ASSERT_EQ(choose_model(Model::automatic, size), Model::soup);
+    const scenes::RaySet at = rays_at_the_box(c.lo, c.hi, scaled(3000), 51);
+    const Vec3 mid{(c.lo.x + c.hi.x) / 2, (c.lo.y + c.hi.y) / 2, (c.lo.z + c.hi.z) / 2};
+    const float size = std::max({c.hi.x - c.lo.x, c.hi.y - c.lo.y, c.hi.z - c.lo.z});
+    scenes::Rng rng(52);
+    std::normal_distribution<float> g;
+    scenes::RaySet rays;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      rays.add(at.origin(i), at.direction(i), at.tnear[i], at.tfar[i]);
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 away{g(rng), g(rng), g(rng)};
+        const Vec3 o{mid.x + 2 * size * away.x, mid.y + 2 * size * away.y, mid.z + 2 * size * away.z};
+        rays.add(o, {o.x - mid.x, o.y - mid.y, o.z - mid.z});
+      }
+    }
+    const auto check = [&](const auto& soup, auto test) {
+      SCOPED_TRACE(std::string(to_string(test)));
+      for (bool cull : {false, true}) {
+        const Result ref = run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::soup);
+        EXPECT_EQ(mismatches(ref, run(soup, rays, test, Isa::best, cull, Layout::ray_packets, Model::automatic), rays),
+                  0u);
+        // a good share of the rays at the box hit it
+        EXPECT_GT(std::count_if(ref.hits.prim.begin(), ref.hits.prim.end(), [](std::uint32_t p) { return p != no_hit; }),
+                  static_cast<std::ptrdiff_t>(at.size() / 3));
+      }
+    };
+    for (TriangleTest t : all_triangle_tests) check(tris, t);
+    for (PolygonTest t : all_polygon_tests) check(quads, t);
+  }
+}
+
 // Bundles of 16 parallel rays (a 4 x 4 grid of origins a small fraction of the box
 // apart), each in a random direction through a random point near the box [lo, hi], from
 // outside it: rays that reach the same few blocks, which the blocks model broadcasts to

@@ -5,7 +5,6 @@
 #include "exact_ordering.hpp"
 #include "prim_fetch.hpp"
 #include "ray_plumbing.hpp"
-#include "soup_box.hpp"
 
 namespace polyhit::detail {
 
@@ -209,14 +208,13 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
   if (pending_count) flush();
 }
 
-// Model::soup: every packet against the primitives [first, last), automatic's soup
-// after its box test.
+// Model::soup: every packet against the primitives [first, last). (automatic's soup,
+// with its box test, is run_soup_packets in scene_drivers.hpp.)
 template <class Method, bool Cull, bool AnyHit, class Arch>
 void soup_packets(const Job& job) {
   run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid,
                                                 int key, typename lanes<Arch>::M& any, auto&&, std::size_t,
                                                 bool&) {
-    if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
     return trace_packet<Method, Cull, AnyHit, Arch>(*job.prims, job.first, job.last, lanes_in, valid, key, any);
   });
 }

@@ -20,6 +20,7 @@
 #include "depth_rule.hpp"
 #include "hit_collector.hpp"
 #include "ray_packets.hpp"
+#include "soup_box.hpp"
 #include "polyhit/simd/slab.hpp"
 #include "polyhit/triangle/moller_trumbore.hpp"
 #include "polyhit/triangle/watertight.hpp"
@@ -93,12 +94,14 @@ typename lanes<Arch>::M first_lanes(std::size_t n) {
   return LanePrims<Arch>::int_less(simd::load_int_lanes<Arch>(iota), I(static_cast<std::int32_t>(n)));
 }
 
-// A ray's tracer, made on the first block it is shown: the kernel's per-ray set-up is
-// wasted on the many rays of a miss-heavy batch that reach none.
+// A ray's tracer over blocks B (by default the model's), made on the first block it is
+// shown: the kernel's per-ray set-up is wasted on the many rays of a miss-heavy batch that
+// reach none.
 template <class Tracer>
 class LazyTracer {
  public:
-  LazyTracer(const Job& job, std::size_t ray, int key) : job_(job), ray_(ray), key_(key) {}
+  LazyTracer(const Job& job, std::size_t ray, int key) : LazyTracer(job, *job.spatial, ray, key) {}
+  LazyTracer(const Job& job, const Blocks& B, std::size_t ray, int key) : job_(job), blocks_(B), ray_(ray), key_(key) {}
   LazyTracer(const LazyTracer&) = delete;
   LazyTracer& operator=(const LazyTracer&) = delete;
   ~LazyTracer() {
@@ -108,7 +111,7 @@ class LazyTracer {
   bool done() const { return tracer_ && tracer_->any; }                   // any hit found
   float best_t() const { return tracer_ ? tracer_->best_t : simd::inf; }  // closest hit so far
   bool test_block(std::size_t b) {  // true when it gave a hit (any hit) or a closer one
-    if (!tracer_) tracer_ = new (storage_) Tracer(job_, *job_.spatial, ray_, key_);
+    if (!tracer_) tracer_ = new (storage_) Tracer(job_, blocks_, ray_, key_);
     return tracer_->test_block(b);
   }
   void write() const {
@@ -118,6 +121,7 @@ class LazyTracer {
 
  private:
   const Job& job_;
+  const Blocks& blocks_;
   std::size_t ray_;
   int key_;
   // (not std::optional, which GCC 12 takes for maybe-uninitialized here)
@@ -152,12 +156,12 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
 }
 
 // The rays of a packet one at a time: trace(i, tracer) for each lane of `valid` (ray
-// idx[j] of lane j; the tests that bucket rays give each the packet's key), and a miss
-// for the other lanes of the m in the packet (invalid rays, or rays that cannot reach the
-// scene's box).
+// idx[j] of lane j, its tracer over blocks B; the tests that bucket rays give each the
+// packet's key), and a miss for the other lanes of the m in the packet (invalid rays, or
+// rays that cannot reach the scene's box).
 template <class Tracer, class Arch, class Trace>
-void trace_lanes_alone(const Job& job, typename lanes<Arch>::M valid, const std::uint32_t* idx, std::size_t m,
-                       int key, Trace&& trace) {
+void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M valid, const std::uint32_t* idx,
+                       std::size_t m, int key, Trace&& trace) {
   bool lane[lanes<Arch>::width];
   simd::store_mask_lanes<Arch>(lane, valid);
   for (std::size_t j = 0; j < m; ++j) {
@@ -165,7 +169,7 @@ void trace_lanes_alone(const Job& job, typename lanes<Arch>::M valid, const std:
       miss_writer<Tracer::any_hit>(job)(idx[j]);
       continue;
     }
-    LazyTracer<Tracer> tracer(job, idx[j], Tracer::Method::buckets_rays_by_axis ? key : 0);
+    LazyTracer<Tracer> tracer(job, B, idx[j], Tracer::Method::buckets_rays_by_axis ? key : 0);
     trace(idx[j], tracer);
     tracer.write();
   }
@@ -182,7 +186,8 @@ void scene_box_packets(const Job& job, Trace&& trace) {
       job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M&, auto&& ids, std::size_t m, bool& wrote) {
         if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
         if (simd::any(valid)) {
-          trace_lanes_alone<BlockTracer<Method, Cull, AnyHit, Arch>, Arch>(job, valid, ids(), m, key, trace);
+          trace_lanes_alone<BlockTracer<Method, Cull, AnyHit, Arch>, Arch>(job, *job.spatial, valid, ids(), m, key,
+                                                                          trace);
           wrote = true;
         }
         return Best<Arch>{};  // no ray can hit: every lane's miss
@@ -254,7 +259,7 @@ void run_block_packets(const Job& job) {
     }
     if (!broadcast) {
       // incoherent: ray by ray
-      trace_lanes_alone<Tracer, Arch>(job, valid, ids(), m, key, box_list);
+      trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, box_list);
       wrote = true;
       return best;
     }
@@ -346,6 +351,38 @@ POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
       job, [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_embree<Arch>(job, i, tracer); });
 }
 
+// ---- automatic's soup in ray packets ----
+//
+// After the soup's box, a packet that few of its rays reach sends those alone through the
+// soup's blocks in primitive lanes, W primitives per test, rather than the whole packet
+// through every primitive: about block_lanes / W tests per block and ray_own_cost per
+// ray, against one test per primitive. Miss-heavy incoherent rays, where one lane in a
+// packet may reach the box, then stop paying for the other fifteen. Both layouts give the
+// same bits, so the answers are the soup's.
+template <class Method, bool Cull, bool AnyHit, class Arch>
+void run_soup_packets(const Job& job) {
+  if (!job.scene_box) return soup_packets<Method, Cull, AnyHit, Arch>(job);  // Model::soup: brute force
+  using M = typename lanes<Arch>::M;
+  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  const Blocks& B = job.prims->blocks();
+  const std::size_t alone_cost = B.blocks.size() * block_lanes / lanes<Arch>::width + ray_own_cost;
+  const std::size_t packet_cost = job.last - job.first;
+  run_ray_packets<Method, AnyHit, Arch>(
+      job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m, bool& wrote) {
+        valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+        const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
+        if (reach * alone_cost >= packet_cost)
+          return trace_packet<Method, Cull, AnyHit, Arch>(*job.prims, job.first, job.last, lanes_in, valid, key, any);
+        if (reach) {
+          trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, [&](std::size_t, LazyTracer<Tracer>& tracer) {
+            for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
+          });
+          wrote = true;
+        }
+        return Best<Arch>{};  // no ray reaches the box: every lane's miss
+      });
+}
+
 // One tracer through the job's model. The soup's ray packets are the closest/any-hit
 // loop of ray_packets.hpp; a HitCollector always runs the soup in primitive lanes.
 template <class Arch, class Tracer>
@@ -364,7 +401,7 @@ void run_method(const Job& job) {
   const auto pick = [&]<bool Cull>() {
     if (job.sink) return run_model<Arch, HitCollector<Method, Cull, Arch>>(job);
     const auto closest_or_any = [&]<bool AnyHit>() {
-      if (!job.prim_lanes && job.model == SceneModel::soup) return soup_packets<Method, Cull, AnyHit, Arch>(job);
+      if (!job.prim_lanes && job.model == SceneModel::soup) return run_soup_packets<Method, Cull, AnyHit, Arch>(job);
       if (!job.prim_lanes && job.model == SceneModel::blocks) return run_block_packets<Method, Cull, AnyHit, Arch>(job);
       if (!job.prim_lanes && job.model == SceneModel::embree) return run_embree_packets<Method, Cull, AnyHit, Arch>(job);
       run_model<Arch, BlockTracer<Method, Cull, AnyHit, Arch>>(job);

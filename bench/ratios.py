@@ -5,7 +5,9 @@ Prints, per triangle test, its best (ISA, layout) against Embree's fastest API i
 default mode on the same scene and rays, at K = 1, 16, 256, for hit-heavy and
 miss-heavy rays, and the K at which Embree's BVH overtakes brute force; and, where
 the run has the roofline/ family, the core's pace per kind of op and each test's share
-of the plain FMA Moller-Trumbore loop. With --markdown, prints the tables as Markdown.
+of the plain FMA Moller-Trumbore loop; the exact tests against their float references;
+and issue 13's targets, each figure against its target. With --markdown, prints the
+tables as Markdown.
 """
 import json
 import sys
@@ -129,6 +131,80 @@ def exact_ratios(rows):
                       ["case", "exact", "reference", "ratio"], lines)}
 
 
+# Issue 13's targets (AVX-512, one core, one run). Kernels, G tests/s on coherent rays:
+# (K = 256, hit- and miss-heavy; K = 16), None where the issue sets none.
+KERNEL_TARGETS = {"moller_trumbore": (4.0, 3.5), "halfspace": (3.5, 3.0),
+                  "watertight": (3.0, 2.6), "barycentric": (2.0, None)}
+# `winding` on octagons ">= 2x today's speed": on the day the issue was filed (README of
+# 2026-12-13) `crossing` ran at 3.0x Embree's fans on hit-heavy octagons and 3.7x
+# `winding`, so `winding` at 3.0 / 3.7 = 0.81x the fans; twice that, as a ratio to the fans
+# of the same run, carries over to any machine.
+WINDING_FILED = 3.0 / 3.7
+
+
+def targets(rows):
+    """Issue 13's targets from one run: each figure, its target, and whether it is met, as
+    {"targets": (title, header, lines)}; {} when the run lacks the cases."""
+    tests, rays = defaultdict(float), defaultdict(float)  # best AVX-512 layout per case
+    octagons = defaultdict(float)  # best AVX-512 polygon test per (test, workload), rays/s
+    embree, fans = defaultdict(float), defaultdict(float)  # Embree's fastest API, default mode
+    for p, b in one_thread(rows):
+        if p[0] == "tri" and len(p) >= 7 and p[2] == "avx512":
+            key = (p[1], p[4], p[5], p[6][2:])
+            tests[key] = max(tests[key], b.get("tests_per_s", 0.0))
+            rays[key] = max(rays[key], b.get("rays_per_s", 0.0))
+        elif p[0] == "embree" and len(p) >= 6 and p[2] == "default":
+            key = (p[3], p[4], p[5][2:])
+            embree[key] = max(embree[key], b.get("rays_per_s", 0.0))
+        elif p[0] == "poly" and len(p) >= 5 and p[2] == "avx512" and p[4] == "n:8":
+            octagons[(p[1], p[3])] = max(octagons[(p[1], p[3])], b.get("rays_per_s", 0.0))
+        elif p[0] == "embree_poly" and len(p) >= 5 and p[2] == "default" and p[4] == "n:8":
+            fans[p[3]] = max(fans[p[3]], b.get("rays_per_s", 0.0))
+    plain = {(wl, k): rate(rows, f"roofline/plain_mt/avx512/{wl}/coherent/K:{k}", "tests_per_s")
+             for wl in ("hit-heavy", "miss-heavy") for k in ("16", "256")}
+    lines = []
+
+    def row(what, target, measured, ok, extra="-"):
+        lines.append([what, target, measured, extra, "met" if ok else "short"])
+
+    for t, (at256, at16) in KERNEL_TARGETS.items():
+        for k, goal in (("256", at256), ("16", at16)):
+            for wl in ("hit-heavy", "miss-heavy"):
+                got = tests.get((t, wl, "coherent", k))
+                if goal is None or not got:
+                    continue
+                ref = plain.get((wl, k))
+                row(f"`{t}`, K = {k}, {wl} coherent", f">= {goal:.1f} G tests/s", f"{got / 1e9:.2f} G",
+                    got >= goal * 1e9, f"{got / ref:.2f}x the plain loop" if ref else "-")
+    for k in ("1", "4", "16", "64", "256"):
+        for wl in ("hit-heavy", "miss-heavy"):
+            coh, inc = (tests.get(("watertight", wl, c, k)) for c in ("coherent", "incoherent"))
+            # the same ratio for a test with no axes says what the rays cost by themselves
+            mt = [tests.get(("moller_trumbore", wl, c, k)) for c in ("coherent", "incoherent")]
+            if coh and inc:
+                row(f"`watertight`, K = {k}, {wl}: incoherent (mixed axes) / coherent", ">= 0.8x",
+                    f"{inc / coh:.2f}x", inc >= 0.8 * coh, f"{inc / 1e9:.2f} / {coh / 1e9:.2f} G tests/s" +
+                    (f"; `moller_trumbore` {mt[1] / mt[0]:.2f}x" if all(mt) else ""))
+    for coh in ("coherent", "incoherent"):
+        for wl in ("hit-heavy", "miss-heavy"):
+            best = max(((r, t) for (t, w, c, k), r in rays.items() if (w, c, k) == (wl, coh, "1")), default=None)
+            theirs = embree.get((wl, coh, "1"))
+            if best and theirs:
+                row(f"best test, K = 1, {wl} {coh}: / Embree's fastest API", ">= 20x", f"{best[0] / theirs:.1f}x",
+                    best[0] >= 20 * theirs, f"`{best[1]}` {best[0] / 1e6:,.0f} M / {theirs / 1e6:.1f} M rays/s")
+    for t, wl, goal in (("crossing", "hit-heavy", 5.0), ("crossing", "miss-heavy", 2.0),
+                        ("winding", "hit-heavy", 2 * WINDING_FILED)):
+        ours, theirs = octagons.get((t, wl)), fans.get(wl)
+        if ours and theirs:
+            row(f"`{t}`, octagons, {wl}: / Embree's fans" + (" (2x the filing day's 0.81x)" if t == "winding" else ""),
+                f">= {goal:.2f}x", f"{ours / theirs:.2f}x", ours >= goal * theirs,
+                f"{ours / 1e6:.1f} M / {theirs / 1e6:.1f} M rays/s")
+    if not lines:
+        return {}
+    return {"targets": ("issue 13's targets (AVX-512, one core, this run)",
+                        ["figure", "target", "measured", "beside it", ""], lines)}
+
+
 MODELS = ("soup", "blocks", "embree", "auto")
 MODEL_TESTS = ("watertight", "moller_trumbore", "barycentric", "halfspace")
 MODEL_KS = (1, 16, 256, 4096, 65536, 1000000)
@@ -230,6 +306,7 @@ def tables(rows):
         crossover.append(f"- {wl}: " + (f"K = {cross}" if cross else "not within K <= 256"))
     out.update(roofline(rows))
     out.update(exact_ratios(rows))
+    out.update(targets(rows))
     out.update(models(rows))
     return out, crossover
 
@@ -248,7 +325,7 @@ def main():
             table(header, lines, markdown)
     print("\n## where Embree's BVH overtakes brute force (coherent rays)")
     print("\n".join(crossover))
-    for key in ("pace", "plain_mt", "exact"):
+    for key in ("pace", "plain_mt", "exact", "targets"):
         if key in out:
             title, header, lines = out[key]
             print(f"\n## {title}")

@@ -35,8 +35,11 @@ inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 //              block's primitives across the packet's lanes.
 //   embree:    Embree 3 builds and traverses a BVH over the same blocks (user geometry),
 //              and polyhit's kernel runs in its leaves.
+//   With Layout::ray_packets, blocks and embree first test each packet of rays against
+//   the scene's padded box: a packet none of whose rays can reach it stores its misses.
 //   automatic: by primitive count, from measured crossovers (see choose_model); its soup
-//              first tests each packet of rays against the soup's padded box.
+//              first tests each packet of rays against the soup's padded box, and sends
+//              the few rays of a packet that reach it alone through the soup's blocks.
 enum class Model { automatic, soup, blocks, embree };
 
 // When a polygon's winding number about the ray's line counts as inside. Only
@@ -66,7 +69,8 @@ std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "bl
 
 // The documented rule behind Model::automatic: soup up to soup_max_prims primitives,
 // blocks up to blocks_max_prims, embree beyond. automatic's soup tests each ray packet
-// against the soup's padded box first, which Model::soup, asked for by name, does not.
+// against the soup's padded box first (and traces a packet's few reaching rays alone),
+// which Model::soup, asked for by name, does not.
 // From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was the
 // fastest at K = 16 and 64 on hit-heavy and miss-heavy rays; at K = 256 blocks, which
 // traces ray packets there, was 1.2-1.7x embree on every workload; from 1,024 embree was

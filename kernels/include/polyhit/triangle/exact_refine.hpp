@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "polyhit/simd/lanes.hpp"
@@ -18,9 +19,8 @@ namespace polyhit::triangle {
 
 // exact_lane::round_certified's answer, inline for a nonzero finite rounding (its
 // neighbours are the magnitude's bits -+ 1, so the midpoints need no call); 0, inf and
-// NaN go to it. Three per final hit: out of line, they cost a K = 16 packet of hits
-// about a seventh of its time. (Internal linkage, as simd/lanes.hpp explains: each ISA's
-// translation unit keeps its own copy.)
+// NaN go to it. For the lanes certain_lanes (below) leaves to it. (Internal linkage, as
+// simd/lanes.hpp explains: each ISA's translation unit keeps its own copy.)
 namespace {
 [[maybe_unused]] inline bool round_certified(double x, double err, float& out) {
   const float f = static_cast<float>(x);
@@ -32,6 +32,47 @@ namespace {
   const double below = (a + double(std::bit_cast<float>(b - 1))) / 2, above = (a + double(std::bit_cast<float>(b + 1))) / 2;
   out = f;
   return (ax - err > below) & (ax + err < above);
+}
+
+// Bit j set where lane j of a mask of 64-bit lanes (double or integer) is.
+template <class Arch, class T>
+std::uint32_t lane_bits64(xsimd::batch_bool<T, Arch> m) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
+    return static_cast<__mmask8>(m);
+  } else if constexpr (std::is_base_of_v<xsimd::avx, Arch>) {
+    if constexpr (std::is_same_v<T, double>) return static_cast<std::uint32_t>(_mm256_movemask_pd(m));
+    else return static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(m)));
+  } else {
+    if constexpr (std::is_same_v<T, double>) return static_cast<std::uint32_t>(_mm_movemask_pd(m));
+    else return static_cast<std::uint32_t>(_mm_movemask_pd(_mm_castsi128_pd(m)));
+  }
+}
+
+// round_certified for a batch, the common case only: bit j set where every real within
+// err[j] of x[j] rounds to one normal float (so to static_cast<float>(x[j])). That holds
+// when x - err and x + err have one sign, magnitudes in [FLT_MIN, FLT_MAX], and lie
+// between the same two float midpoints. A midpoint is a double whose magnitude has low
+// 29 bits 2^28, so the bits of (bits + 2^28) above the low 29 number the gaps between
+// midpoints. Rounding to double is monotone and every midpoint is a double, so the
+// rounded ends x -+ err fall in the gaps of the real ones unless they land on a
+// midpoint, which is left to round_certified. So is every lane without its bit (zeros,
+// subnormals, infinities, NaN, a midpoint within reach): a set bit changes no answer,
+// only its cost.
+template <class Arch>
+std::uint32_t certain_lanes(xsimd::batch<double, Arch> x, xsimd::batch<double, Arch> err) {
+  using D = xsimd::batch<double, Arch>;
+  using U = xsimd::batch<std::uint64_t, Arch>;
+  const D lo = x - err, hi = x + err, alo = xsimd::abs(lo), ahi = xsimd::abs(hi);
+  const D low(0x1p-126), high(static_cast<double>(std::numeric_limits<float>::max()));
+  // lo <= hi, so one sign is lo > 0 or hi < 0 (false for NaN)
+  const auto normal = ((lo > D(0.0)) | (hi < D(0.0))) & (alo >= low) & (alo <= high) & (ahi >= low) & (ahi <= high);
+  const U blo = xsimd::bitwise_cast<U>(alo), bhi = xsimd::bitwise_cast<U>(ahi);
+  const U half(std::uint64_t{1} << 28), below_float(std::uint64_t{0x1fffffff}), zero(std::uint64_t{0});
+  // the same gap: equal bits above the low 29 (a mask, not a shift: GCC 12 warns on
+  // xsimd's AVX-512 shift)
+  const auto one_gap = (((blo + half) ^ (bhi + half)) & ~below_float) == zero;
+  const auto off_midpoints = ((blo & below_float) != half) & ((bhi & below_float) != half);
+  return lane_bits64<Arch>(normal) & lane_bits64<Arch>(one_gap & off_midpoints);
 }
 }  // namespace
 
@@ -89,20 +130,25 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
         const D inv = D(1.0) / den, ainv = xsimd::abs(inv);
         const D rel = den_err * ainv;
         const auto ok = D(2.0) * den_err < xsimd::abs(den);
+        // each quotient and its bound; `sure` gathers the lanes certain in SIMD
+        std::uint32_t ok_bits = lane_bits64<Arch>(ok), sure = ok_bits;
         const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
           const D x = num * inv;
           const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
           x.store_aligned(q), e.store_aligned(err);
+          sure &= certain_lanes<Arch>(x, e);
         };
         alignas(64) double qt[L], et[L], qu[L], eu[L], qv[L], ev[L];
         quotient(T, T_err, qt, et), quotient(s2, s2_err, qu, eu), quotient(s0, s0_err, qv, ev);
-        alignas(64) double okd[L];
-        xsimd::select(ok, D(1.0), D(0.0)).store_aligned(okd);
         for (std::size_t j = 0; j < L && b + j < n; ++j) {
           const std::size_t i = b + j;
           if (!heads[i]) continue;
-          if (okd[j] != 0 && round_certified(qt[j], et[j], t[i]) & round_certified(qu[j], eu[j], u[i]) &
-                                 round_certified(qv[j], ev[j], v[i]))
+          if (sure >> j & 1u) {
+            t[i] = static_cast<float>(qt[j]), u[i] = static_cast<float>(qu[j]), v[i] = static_cast<float>(qv[j]);
+            continue;
+          }
+          if ((ok_bits >> j & 1u) && round_certified(qt[j], et[j], t[i]) && round_certified(qu[j], eu[j], u[i]) &&
+              round_certified(qv[j], ev[j], v[i]))
             continue;
           exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
         }

@@ -92,6 +92,12 @@ class FanSigns {
     return triangle::exact_lane::crossing_sign(r_, tri, exact);
   }
 
+  // The sign of D(0, j), the diagonal (or edge) from v0 to v[j], where double makes it
+  // certain; else 0. Fan triangle f has diagonals 0 -> f+1 and f+2 -> 0, and
+  // D(f+2, 0) = -D(0, f+2): where D(0, f+1) and D(0, f+2) certainly have one sign, the
+  // line certainly misses it, whatever the tie rule.
+  int diagonal_sign(int j) const { return projected_ ? det(0, j).sign() : 0; }
+
   // The barycentrics u, v of v[f+1], v[f+2] where the line crosses fan triangle f,
   // correctly rounded: D(f+2, 0) / S and D(0, f+1) / S, S the sum of the three D (of one
   // sign, so no cancellation), where double certifies them; else the triangle test's.
@@ -204,8 +210,14 @@ void refine(const Ray& r, const Poly& p, float& t, float& u, float& v, std::uint
   }
   u = v = 0, fan = 0;
   const FanSigns signs(r, p);
+  // each diagonal's sign once (two fan triangles share it), and a fan triangle's own test
+  // only where its diagonals leave the line inside its wedge
+  int diagonal = signs.diagonal_sign(1);
   for (int f = 0; f + 2 < p.count; ++f) {
-    if (signs(f, exact) == 0) continue;
+    const int next = signs.diagonal_sign(f + 2);
+    const bool outside_wedge = diagonal != 0 && diagonal == next;
+    diagonal = next;
+    if (outside_wedge || signs(f, exact) == 0) continue;
     exact |= signs.barycentrics(f, u, v);
     fan = static_cast<std::uint32_t>(f);
     break;

@@ -196,7 +196,7 @@ def targets(rows):
                         ("winding", "hit-heavy", 2 * WINDING_FILED)):
         ours, theirs = octagons.get((t, wl)), fans.get(wl)
         if ours and theirs:
-            row(f"`{t}`, octagons, {wl}: / Embree's fans" + (" (2x the filing day's 0.81x)" if t == "winding" else ""),
+            row(f"`{t}`, octagons, {wl}: / Embree's fans" + (f" (2x the filing day's {WINDING_FILED:.2f}x)" if t == "winding" else ""),
                 f">= {goal:.2f}x", f"{ours / theirs:.2f}x", ours >= goal * theirs,
                 f"{ours / 1e6:.1f} M / {theirs / 1e6:.1f} M rays/s")
     if not lines:

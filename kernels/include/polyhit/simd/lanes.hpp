@@ -161,6 +161,19 @@ inline std::uint32_t lane_bits(typename lanes<Arch>::M m) {
   else if constexpr (std::is_base_of_v<xsimd::avx, Arch>) return static_cast<std::uint32_t>(_mm256_movemask_ps(m));
   else return static_cast<std::uint32_t>(_mm_movemask_ps(m));
 }
+// The same for a mask of 64-bit lanes (double or integer), as the double-precision
+// refinement (triangle/exact_refine.hpp) uses.
+template <class Arch, class T>
+inline std::uint32_t lane_bits64(xsimd::batch_bool<T, Arch> m) {
+  static_assert(sizeof(T) == 8);
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return static_cast<__mmask8>(m);
+  else if constexpr (std::is_base_of_v<xsimd::avx, Arch> && std::is_same_v<T, double>)
+    return static_cast<std::uint32_t>(_mm256_movemask_pd(m));
+  else if constexpr (std::is_base_of_v<xsimd::avx, Arch>)
+    return static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(m)));
+  else if constexpr (std::is_same_v<T, double>) return static_cast<std::uint32_t>(_mm_movemask_pd(m));
+  else return static_cast<std::uint32_t>(_mm_movemask_pd(_mm_castsi128_pd(m)));
+}
 
 // The smallest lane of x, by a shuffle tree; for lanes free of NaN (the drivers' best t).
 // Which of -0 and +0 it returns is unspecified, so it serves pruning, never a result.

@@ -34,20 +34,6 @@ namespace {
   return (ax - err > below) & (ax + err < above);
 }
 
-// Bit j set where lane j of a mask of 64-bit lanes (double or integer) is.
-template <class Arch, class T>
-std::uint32_t lane_bits64(xsimd::batch_bool<T, Arch> m) {
-  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
-    return static_cast<__mmask8>(m);
-  } else if constexpr (std::is_base_of_v<xsimd::avx, Arch>) {
-    if constexpr (std::is_same_v<T, double>) return static_cast<std::uint32_t>(_mm256_movemask_pd(m));
-    else return static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(m)));
-  } else {
-    if constexpr (std::is_same_v<T, double>) return static_cast<std::uint32_t>(_mm_movemask_pd(m));
-    else return static_cast<std::uint32_t>(_mm_movemask_pd(_mm_castsi128_pd(m)));
-  }
-}
-
 // round_certified for a batch, the common case only: bit j set where every real within
 // err[j] of x[j] rounds to one normal float (so to static_cast<float>(x[j])). That holds
 // when x - err and x + err have one sign, magnitudes in [FLT_MIN, FLT_MAX], and lie
@@ -72,7 +58,7 @@ std::uint32_t certain_lanes(xsimd::batch<double, Arch> x, xsimd::batch<double, A
   // xsimd's AVX-512 shift)
   const auto one_gap = (((blo + half) ^ (bhi + half)) & ~below_float) == zero;
   const auto off_midpoints = ((blo & below_float) != half) & ((bhi & below_float) != half);
-  return lane_bits64<Arch>(normal) & lane_bits64<Arch>(one_gap & off_midpoints);
+  return simd::lane_bits64<Arch>(normal) & simd::lane_bits64<Arch>(one_gap & off_midpoints);
 }
 }  // namespace
 
@@ -131,7 +117,8 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
         const D rel = den_err * ainv;
         const auto ok = D(2.0) * den_err < xsimd::abs(den);
         // each quotient and its bound; `sure` gathers the lanes certain in SIMD
-        std::uint32_t ok_bits = lane_bits64<Arch>(ok), sure = ok_bits;
+        const std::uint32_t ok_bits = simd::lane_bits64<Arch>(ok);
+        std::uint32_t sure = ok_bits;
         const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
           const D x = num * inv;
           const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);

@@ -51,7 +51,7 @@ bench: build
 	@bash bench/run.sh
 
 # Rewrites the README's generated tables (bench/readme_tables.py) from the last
-# make bench (build/bench.json) and make report (report/data/bench.json).
+# runs they name: those kept in bench/results/ (bench/keep_run.py), build/bench.json, report/data/.
 readme:
 	@/usr/bin/python3 bench/readme_tables.py README.md
 

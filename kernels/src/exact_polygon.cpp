@@ -78,36 +78,46 @@ class FanSigns {
     }
   }
 
-  // Fan triangle f's crossing sign (+1, -1, or 0 when the line misses it); `exact` is set
-  // when GMP decided.
-  int operator()(int f, bool& exact) const {
-    if (projected_) {
-      const int s1 = det(0, f + 1).sign(), s2 = det(f + 1, f + 2).sign(), s3 = det(f + 2, 0).sign();
-      // (the sign of det(a - o, b - o, d) is D's times d_k's, as crossing_sign reports it)
-      if (s1 && s2 && s3) return s1 == s2 && s2 == s3 ? s1 * d_sign_ : 0;
-      if ((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0)) return 0;  // two certain signs differ
+  // D(a, b) and a bound on its error; unknown (sign 0) where the polygon is not projected
+  struct Det {
+    double D = 0, err = HUGE_VAL;
+    int sign() const { return std::fabs(D) > err ? exact_arith::sign(D) : 0; }
+  };
+  // A fan triangle's D(0, f+1), D(f+1, f+2), D(f+2, 0)
+  struct Dets {
+    Det a, b, c;
+  };
+
+  // Calls visit(f, sign, dets) for each fan triangle f the line may cross, in order, until
+  // it returns true; sign is its crossing sign (+1, -1, or 0 when the line misses it), and
+  // `exact` is set when GMP decided. Fan triangle f has the diagonals (or edges) 0 -> f+1
+  // and f+2 -> 0, and D(f+2, 0) = -D(0, f+2) exactly, so each diagonal's D is computed once
+  // for the two triangles that share it; where D(0, f+1) and D(0, f+2) certainly have one
+  // sign, the line is outside the triangle's wedge and certainly misses it, whatever the
+  // tie rule, so the triangle costs nothing more.
+  template <class Visit>
+  void for_each_crossed(bool& exact, Visit&& visit) const {
+    Det next = diagonal(1);
+    for (int f = 0; f + 2 < p_.count; ++f) {
+      const Det d01 = next;
+      next = diagonal(f + 2);
+      const int s1 = d01.sign(), s3 = -next.sign();
+      if (s1 != 0 && s1 == -s3) continue;  // outside the wedge
+      const Dets dets{d01, projected_ ? det(f + 1, f + 2) : Det{}, {-next.D, next.err}};
+      if (visit(f, crossing(f, dets, s1, s3, exact), dets)) return;
     }
-    float tri[9];
-    triangle(f, tri);
-    return triangle::exact_lane::crossing_sign(r_, tri, exact);
   }
 
-  // The sign of D(0, j), the diagonal (or edge) from v0 to v[j], where double makes it
-  // certain; else 0. Fan triangle f has diagonals 0 -> f+1 and f+2 -> 0, and
-  // D(f+2, 0) = -D(0, f+2): where D(0, f+1) and D(0, f+2) certainly have one sign, the
-  // line certainly misses it, whatever the tie rule.
-  int diagonal_sign(int j) const { return projected_ ? det(0, j).sign() : 0; }
-
-  // The barycentrics u, v of v[f+1], v[f+2] where the line crosses fan triangle f,
-  // correctly rounded: D(f+2, 0) / S and D(0, f+1) / S, S the sum of the three D (of one
-  // sign, so no cancellation), where double certifies them; else the triangle test's.
+  // The barycentrics u, v of v[f+1], v[f+2] where the line crosses fan triangle f, from its
+  // three D: correctly rounded D(f+2, 0) / S and D(0, f+1) / S, S the sum of the three D (of
+  // one sign, so no cancellation), where double certifies them; else the triangle test's.
   // True when GMP computed them.
-  bool barycentrics(int f, float& u, float& v) const {
+  bool barycentrics(int f, const Dets& d, float& u, float& v) const {
     if (projected_) {
-      const Det a = det(0, f + 1), b = det(f + 1, f + 2), c = det(f + 2, 0);
-      const double S = a.D + b.D + c.D, S_err = a.err + b.err + c.err + 2 * eps * (std::fabs(a.D) + std::fabs(b.D) + std::fabs(c.D));
+      const double S = d.a.D + d.b.D + d.c.D,
+                   S_err = d.a.err + d.b.err + d.c.err + 2 * eps * (std::fabs(d.a.D) + std::fabs(d.b.D) + std::fabs(d.c.D));
       const Divisor by(S, S_err);
-      if (certified_quotient(c.D, c.err, by, u) & certified_quotient(a.D, a.err, by, v)) return false;
+      if (certified_quotient(d.c.D, d.c.err, by, u) & certified_quotient(d.a.D, d.a.err, by, v)) return false;
     }
     float tri[9];
     triangle(f, tri);
@@ -128,11 +138,22 @@ class FanSigns {
   struct Point {
     double x, y, ex, ey;
   };
-  // D(a, b) and a bound on its error
-  struct Det {
-    double D, err;
-    int sign() const { return std::fabs(D) > err ? exact_arith::sign(D) : 0; }
-  };
+  // D(0, j), the diagonal (or edge) from v0 to v[j]
+  Det diagonal(int j) const { return projected_ ? det(0, j) : Det{}; }
+
+  // Fan triangle f's crossing sign, with s1 and s3 the signs of its diagonals' D
+  int crossing(int f, const Dets& d, int s1, int s3, bool& exact) const {
+    if (projected_) {
+      const int s2 = d.b.sign();
+      // (the sign of det(a - o, b - o, d) is D's times d_k's, as crossing_sign reports it)
+      if (s1 && s2 && s3) return s1 == s2 && s2 == s3 ? s1 * d_sign_ : 0;
+      if ((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0)) return 0;  // two certain signs differ
+    }
+    float tri[9];
+    triangle(f, tri);
+    return triangle::exact_lane::crossing_sign(r_, tri, exact);
+  }
+
   Det det(int a, int b) const {
     const Point &p = q_[a], &q = q_[b];
     const double err = (std::fabs(p.x) + p.ex) * q.ey + std::fabs(q.y) * p.ex + (std::fabs(p.y) + p.ey) * q.ex +
@@ -149,9 +170,11 @@ class FanSigns {
 
 // The winding number about the perturbed line (up to its sign, which no fill rule reads).
 int winding(const Ray& r, const Poly& p, bool& exact) {
-  const FanSigns fan(r, p);
   int w = 0;
-  for (int f = 0; f + 2 < p.count; ++f) w += fan(f, exact);
+  FanSigns(r, p).for_each_crossed(exact, [&](int, int sign, const FanSigns::Dets&) {
+    w += sign;
+    return false;
+  });
   return w;
 }
 
@@ -210,18 +233,12 @@ void refine(const Ray& r, const Poly& p, float& t, float& u, float& v, std::uint
   }
   u = v = 0, fan = 0;
   const FanSigns signs(r, p);
-  // each diagonal's sign once (two fan triangles share it), and a fan triangle's own test
-  // only where its diagonals leave the line inside its wedge
-  int diagonal = signs.diagonal_sign(1);
-  for (int f = 0; f + 2 < p.count; ++f) {
-    const int next = signs.diagonal_sign(f + 2);
-    const bool outside_wedge = diagonal != 0 && diagonal == next;
-    diagonal = next;
-    if (outside_wedge || signs(f, exact) == 0) continue;
-    exact |= signs.barycentrics(f, u, v);
+  signs.for_each_crossed(exact, [&](int f, int sign, const FanSigns::Dets& dets) {
+    if (sign == 0) return false;
+    exact |= signs.barycentrics(f, dets, u, v);
     fan = static_cast<std::uint32_t>(f);
-    break;
-  }
+    return true;
+  });
   if (exact) count(counters.refine_gmp);
 }
 

@@ -38,6 +38,12 @@ target_include_directories(polyhit_kernels
 target_link_libraries(polyhit_kernels PRIVATE $<BUILD_INTERFACE:xsimd> embree gmpxx gmp PUBLIC Threads::Threads)
 # Bit-identical results on every ISA: no contraction of a*b+c into an FMA anywhere.
 target_compile_options(polyhit_kernels PRIVATE -ffp-contract=off -Wall -Wextra)
+# The drivers' mask logic is written once for SIMD masks and for the scalar build's bool,
+# where `&` and `|` are meant (both sides evaluated, no branch); clang (14 and later) would
+# flag each such line of the scalar instantiation.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(polyhit_kernels PRIVATE -Wno-bitwise-instead-of-logical)
+endif()
 
 # polyhit::kernel_bodies: for code that includes the kernel-body headers itself
 # (polyhit/triangle/*.hpp, polygon/*.hpp, simd/*.hpp): xsimd, and the same rule of no

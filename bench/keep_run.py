@@ -47,9 +47,7 @@ def main():
     if len(sys.argv) != 3:
         raise SystemExit(__doc__)
     src, dst = sys.argv[1:]
-    with open(src) as f:
-        context = json.load(f).get("context", {})
-    _, rows = ratios.load(src)
+    context, rows = ratios.load(src)
     kept = prune(rows)
     whole, pruned = ratios.tables(rows), ratios.tables(kept)
     if whole != pruned:

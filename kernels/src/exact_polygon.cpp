@@ -101,10 +101,9 @@ class FanSigns {
     for (int f = 0; f + 2 < p_.count; ++f) {
       const Det d01 = next;
       next = diagonal(f + 2);
-      const int s1 = d01.sign(), s3 = -next.sign();
-      if (s1 != 0 && s1 == -s3) continue;  // outside the wedge
+      if (const int s = d01.sign(); s != 0 && s == next.sign()) continue;  // outside the wedge
       const Dets dets{d01, projected_ ? det(f + 1, f + 2) : Det{}, {-next.D, next.err}};
-      if (visit(f, crossing(f, dets, s1, s3, exact), dets)) return;
+      if (visit(f, crossing(f, dets, exact), dets)) return;
     }
   }
 
@@ -141,10 +140,10 @@ class FanSigns {
   // D(0, j), the diagonal (or edge) from v0 to v[j]
   Det diagonal(int j) const { return projected_ ? det(0, j) : Det{}; }
 
-  // Fan triangle f's crossing sign, with s1 and s3 the signs of its diagonals' D
-  int crossing(int f, const Dets& d, int s1, int s3, bool& exact) const {
+  // Fan triangle f's crossing sign, from its three D
+  int crossing(int f, const Dets& d, bool& exact) const {
     if (projected_) {
-      const int s2 = d.b.sign();
+      const int s1 = d.a.sign(), s2 = d.b.sign(), s3 = d.c.sign();
       // (the sign of det(a - o, b - o, d) is D's times d_k's, as crossing_sign reports it)
       if (s1 && s2 && s3) return s1 == s2 && s2 == s3 ? s1 * d_sign_ : 0;
       if ((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0)) return 0;  // two certain signs differ

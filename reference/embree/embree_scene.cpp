@@ -131,14 +131,25 @@ Scene& Scene::operator=(Scene&&) noexcept = default;
 
 namespace {
 
+// Ray i of `r` into lane j of an Embree ray (or packet: Lane picks the element), or, for
+// a ray Embree would reject, one it never hits (tnear > tfar). Masking the lane off is not
+// enough: without a native 16-wide intersector (an AVX2 CPU) Embree runs rtcIntersect16
+// through its stream filter, which ignores `valid` and asserts RayK::valid on every lane.
+template <class Ray, class Lane>
+void put_ray(Ray& ray, Lane lane, const RayView& r, std::size_t i) {
+  const bool ok = accepted(r, i);
+  lane(ray.org_x) = ok ? r.org_x[i] : 0.f, lane(ray.org_y) = ok ? r.org_y[i] : 0.f;
+  lane(ray.org_z) = ok ? r.org_z[i] : 0.f, lane(ray.dir_x) = ok ? r.dir_x[i] : 1.f;
+  lane(ray.dir_y) = ok ? r.dir_y[i] : 0.f, lane(ray.dir_z) = ok ? r.dir_z[i] : 0.f;
+  lane(ray.tnear) = ok ? r.tnear[i] : 1.f, lane(ray.tfar) = ok ? r.tfar[i] : 0.f;
+}
+
 template <class RH>
 void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::size_t n, std::size_t K) {
   for (std::size_t j = 0; j < K; ++j) {
     const std::size_t i = base + (j < n ? j : 0);
     valid[j] = j < n && accepted(r, i) ? -1 : 0;
-    rh.ray.org_x[j] = r.org_x[i], rh.ray.org_y[j] = r.org_y[i], rh.ray.org_z[j] = r.org_z[i];
-    rh.ray.dir_x[j] = r.dir_x[i], rh.ray.dir_y[j] = r.dir_y[i], rh.ray.dir_z[j] = r.dir_z[i];
-    rh.ray.tnear[j] = r.tnear[i], rh.ray.tfar[j] = r.tfar[i];
+    put_ray(rh.ray, [j](auto& field) -> float& { return field[j]; }, r, i);
     rh.ray.time[j] = 0, rh.ray.mask[j] = 0xffffffffu, rh.ray.id[j] = 0, rh.ray.flags[j] = 0;
     rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID, rh.hit.primID[j] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
@@ -150,9 +161,7 @@ void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::si
 namespace {
 // Ray i of `r` as one Embree ray, with no hit yet.
 void fill_ray(RTCRayHit& rh, const RayView& r, std::size_t i) {
-  rh.ray.org_x = r.org_x[i], rh.ray.org_y = r.org_y[i], rh.ray.org_z = r.org_z[i];
-  rh.ray.dir_x = r.dir_x[i], rh.ray.dir_y = r.dir_y[i], rh.ray.dir_z = r.dir_z[i];
-  rh.ray.tnear = r.tnear[i], rh.ray.tfar = r.tfar[i];
+  put_ray(rh.ray, [](float& field) -> float& { return field; }, r, i);
   rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -218,10 +227,7 @@ void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
       for (std::size_t b = 0; b < r.count; b += chunk) {
         const std::size_t n = std::min(chunk, r.count - b);
         for (std::size_t j = 0; j < n; ++j) {
-          fill_ray(rh[j], r, b + j);
-          // a ray Embree would reject becomes one it never hits: tnear > tfar
-          if (!accepted(r, b + j)) rh[j].ray.org_x = rh[j].ray.org_y = rh[j].ray.org_z = 0, rh[j].ray.dir_x = 1,
-                                   rh[j].ray.dir_y = rh[j].ray.dir_z = 0, rh[j].ray.tnear = 1, rh[j].ray.tfar = 0;
+          fill_ray(rh[j], r, b + j);  // a ray Embree would reject becomes one it never hits
         }
         rtcIntersect1M(I.scene, &ctx, rh.data(), static_cast<unsigned>(n), sizeof(RTCRayHit));
         for (std::size_t j = 0; j < n; ++j)
@@ -268,9 +274,8 @@ void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) con
   if (api == Api::one) {
     for (std::size_t i = 0; i < r.count; ++i) {
       RTCRay ray;
-      ray.org_x = r.org_x[i], ray.org_y = r.org_y[i], ray.org_z = r.org_z[i];
-      ray.dir_x = r.dir_x[i], ray.dir_y = r.dir_y[i], ray.dir_z = r.dir_z[i];
-      ray.tnear = r.tnear[i], ray.tfar = r.tfar[i], ray.time = 0, ray.mask = 0xffffffffu, ray.id = 0, ray.flags = 0;
+      put_ray(ray, [](float& field) -> float& { return field; }, r, i);
+      ray.time = 0, ray.mask = 0xffffffffu, ray.id = 0, ray.flags = 0;
       if (accepted(r, i)) rtcOccluded1(impl_->scene, &ctx, &ray);
       out[i] = ray.tfar == -inf ? 1 : 0;
     }
@@ -283,9 +288,8 @@ void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) con
     for (std::size_t j = 0; j < 16; ++j) {
       const std::size_t i = b + (j < n ? j : 0);
       valid[j] = j < n && accepted(r, i) ? -1 : 0;
-      ray.org_x[j] = r.org_x[i], ray.org_y[j] = r.org_y[i], ray.org_z[j] = r.org_z[i];
-      ray.dir_x[j] = r.dir_x[i], ray.dir_y[j] = r.dir_y[i], ray.dir_z[j] = r.dir_z[i];
-      ray.tnear[j] = r.tnear[i], ray.tfar[j] = r.tfar[i], ray.time[j] = 0, ray.mask[j] = 0xffffffffu;
+      put_ray(ray, [j](auto& field) -> float& { return field[j]; }, r, i);
+      ray.time[j] = 0, ray.mask[j] = 0xffffffffu;
       ray.id[j] = 0, ray.flags[j] = 0;
     }
     rtcOccluded16(valid, impl_->scene, &ctx, &ray);

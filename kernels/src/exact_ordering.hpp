@@ -43,6 +43,26 @@ void finish_lane(const Prepared& P, const simd::ScalarRay& ray, std::int32_t pri
 }
 }  // namespace
 
+// exact_closer's lanes whose bounds overlap, one by one: out of line, so that the loop
+// around exact_closer keeps its values in registers.
+template <class Method, class Arch, class RayOf>
+[[gnu::noinline]] typename lanes<Arch>::M exact_closer_lanes(typename lanes<Arch>::M unsure,
+                                                            typename lanes<Arch>::M sure, typename lanes<Arch>::F ct,
+                                                            typename lanes<Arch>::F cU, typename lanes<Arch>::I pid,
+                                                            const typename Best<Arch>::Spilled& s, const Prepared& P,
+                                                            RayOf& ray_of) {
+  constexpr std::size_t W = lanes<Arch>::width;
+  bool lane[W], out[W];
+  alignas(64) std::int32_t p[W];
+  simd::store_mask_lanes<Arch>(lane, unsure);
+  simd::store_mask_lanes<Arch>(out, sure);
+  simd::store_int_lanes<Arch>(p, pid);
+  const simd::LaneArray<Arch> t(ct), U(cU);
+  for (std::size_t j = 0; j < W; ++j)
+    if (lane[j]) out[j] = s.prim[j] < 0 || exact_beats<Method>(ray_of(j), P, p[j], t[j], U[j], s.prim[j], s.t[j], s.U[j]);
+  return simd::load_mask_lanes<Arch>(out);
+}
+
 // The lanes where candidate (c, pid) beats best (exact_beats). ray_of(j) is lane j's ray.
 template <class Method, class Arch, class RayOf>
 typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Candidate<Arch>& c,
@@ -52,20 +72,9 @@ typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Ca
   // best.t = inf, best.U = 0 where there is no hit yet
   const M sure = hit & (c.t + c.U < best.t - best.U);
   const M unsure = hit & !sure & !(c.t - c.U > best.t + best.U);
-  if (simd::none(unsure)) return sure;
-  constexpr std::size_t W = lanes<Arch>::width;
-  bool lane[W], out[W];
-  alignas(64) std::int32_t p[W];
-  simd::store_mask_lanes<Arch>(lane, unsure);
-  simd::store_mask_lanes<Arch>(out, sure);
-  simd::store_int_lanes<Arch>(p, pid);
-  const simd::LaneArray<Arch> t(c.t), U(c.U);
-  const auto s = best.spill();
-  for (std::size_t j = 0; j < W; ++j)
-    if (lane[j]) out[j] = s.prim[j] < 0 || exact_beats<Method>(ray_of(j), P, p[j], t[j], U[j], s.prim[j], s.t[j], s.U[j]);
-  return simd::load_mask_lanes<Arch>(out);
+  if (simd::none(unsure)) [[likely]] return sure;
+  return exact_closer_lanes<Method, Arch>(unsure, sure, c.t, c.U, pid, best.spill(), P, ray_of);
 }
-
 
 namespace {
 template <class Method>
@@ -87,7 +96,7 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
 
 // The exact t, u, v and fan of each lane's closest hit (u = v = 0 on a miss, as for the others).
 template <class Method, class Arch>
-[[gnu::noinline]] void finish_exact(const Prepared& P, const simd::SpilledRays<Arch>& ray, Best<Arch>& best) {
+[[gnu::noinline]] Best<Arch> finish_exact(const Prepared& P, const simd::SpilledRays<Arch>& ray, Best<Arch> best) {
   auto s = best.spill();
   constexpr std::size_t W = lanes<Arch>::width;
   if constexpr (requires { &Method::template refine_lanes<Arch>; }) {
@@ -108,6 +117,7 @@ template <class Method, class Arch>
   best.fan = simd::load_int_lanes<Arch>(s.fan);
   best.U = simd::load_lanes<Arch>(s.U);
   best.V = simd::load_lanes<Arch>(s.V);
+  return best;
 }
 
 }  // namespace polyhit::detail

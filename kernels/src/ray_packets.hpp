@@ -63,11 +63,13 @@ typename lanes<Arch>::M unhit_step(const Prepared& P, std::size_t p, const RayDa
   return todo & !Method::template test<Cull, Arch>(todo, rd, broadcast_prim<Arch>(P, p), P.key[p], c);
 }
 
-// The closest hits, once every primitive is shown: U and V become u and v.
+// The closest hits, once every primitive is shown: U and V become u and v. (Best by value
+// to the out-of-line finish_exact: its address would escape, and the loop before would
+// store it at every step.)
 template <class Method, class Arch>
 void finish_packet(const Prepared& P, SpillOnce<Method, Arch>& spill, Best<Arch>& best) {
   if constexpr (exact_order<Method>) {
-    finish_exact<Method, Arch>(P, spill.get(), best);
+    best = finish_exact<Method, Arch>(P, spill.get(), best);
   } else {
     // one division per ray for u and v (0/1 on a miss)
     best.U = best.U / best.den;
@@ -93,7 +95,9 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
     for (std::size_t p = first; p < last; ++p) closest_step<Method, Cull, true, Arch>(P, p, rd, valid, best, spill);
     finish_packet<Method, Arch>(P, spill, best);
   }
-  return best;
+  // a copy, not the named return: that would be the caller's object, whose address goes to
+  // scatter, and the loop above would store it at every step
+  return Best<Arch>(best);
 }
 
 // Lane j's results, written to ray i: prim -1 is no_hit, and a miss already holds

@@ -238,7 +238,7 @@ void run_block_packets(const Job& job) {
     // the scene's box first, when it saves more than one box test
     if (job.scene_box && n > 1) {
       valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
-      if (simd::none(valid)) return best;
+      if (simd::none(valid)) return Best<Arch>{};
     }
     // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
     // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
@@ -261,7 +261,7 @@ void run_block_packets(const Job& job) {
       // incoherent: ray by ray
       trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, box_list);
       wrote = true;
-      return best;
+      return Best<Arch>{};
     }
     const auto rd = Method::prepare(lanes_in, key);
     SpillOnce<Method, Arch> spill{lanes_in};
@@ -294,7 +294,7 @@ void run_block_packets(const Job& job) {
     }
     if constexpr (AnyHit) any = valid & !todo;
     else finish_packet<Method, Arch>(P, spill, best);
-    return best;
+    return Best<Arch>(best);  // a copy, as trace_packet explains
   });
 }
 

@@ -89,6 +89,25 @@ inline xsimd::batch_bool<float, A> mask_xor(xsimd::batch_bool<float, A> a, xsimd
   else return a ^ b;
 }
 
+// a > b ? a : b and a < b ? a : b, as one instruction: (v)maxps and (v)minps return their
+// second operand unless the first is greater (smaller), NaN and equal zeros included, so
+// every ISA and the scalar path give the same bits. GCC 12 does not fuse the select.
+// (AVX-512: the masked forms with every lane set, as lane_min explains.)
+[[maybe_unused]] inline float max(float a, float b) { return a > b ? a : b; }
+[[maybe_unused]] inline float min(float a, float b) { return a < b ? a : b; }
+template <class A>
+inline xsimd::batch<float, A> max(xsimd::batch<float, A> a, xsimd::batch<float, A> b) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) return _mm512_mask_max_ps(a, 0xffff, a, b);
+  else if constexpr (std::is_base_of_v<xsimd::avx, A>) return _mm256_max_ps(a, b);
+  else return _mm_max_ps(a, b);
+}
+template <class A>
+inline xsimd::batch<float, A> min(xsimd::batch<float, A> a, xsimd::batch<float, A> b) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) return _mm512_mask_min_ps(a, 0xffff, a, b);
+  else if constexpr (std::is_base_of_v<xsimd::avx, A>) return _mm256_min_ps(a, b);
+  else return _mm_min_ps(a, b);
+}
+
 // -x as a sign flip. Not unary minus: xsimd 8.1 computes it as 0 - x on AVX-512, which
 // gives +0 for x = 0 where SSE, AVX2 and scalar give -0.
 [[maybe_unused]] inline float negate(float x) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) ^ 0x80000000u); }

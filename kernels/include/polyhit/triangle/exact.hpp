@@ -45,8 +45,12 @@
 //   roundings, 2.01u (|den~| + |s01~| + |s20~|); with |s~| <= (1 + 7u) |d|_1 M E that is
 //   at most 0.26 B + 2.01u (1 + 3u) |d|_inf |N~|_1, and G below holds the last term. So
 //   2.5 B + |d|_inf G bounds s12's error (the 2.5 also covers the roundings of the sum).
-// Every product stays finite while 2^-20 |d|_1 M <= 2^100, B <= 2^100 and |den~| <= 2^100;
-// beyond, or with an infinite or NaN term, the lane is undecided. The depth uses the
+// One bound serves all three signs: b = 2.5 B + |d|_inf G, rounded as computed, is at
+// least B. Range rule: with |d|_1 <= 2^28, |o|_inf <= 2^32 and max |v| <= 2^32, every term
+// is finite and so are the products above (M <= 2^33, |e~|_1 < 2^35, |N~|_1 < 2^71, so
+// 2^-20 |d|_1 M <= 2^41, B < 2^77, |den~| < 2^100, |T~| < 2^105). A ray beyond it has an
+// infinite s_scale, a triangle an infinite E, so b is infinite or NaN and the lane is
+// undecided. The depth uses the
 // stored normal N~ (exact_lane::depth_terms): den~ = d.N~ and T~ = N~.A0~ are off by
 //   |den~ - N.d| <= |d|_inf (sum_i |N~_i - N_i| + 3u |N~|_1) <= |d|_inf G,
 //   |T~ - N.A0| <= M (sum_i |N~_i - N_i| + 4u |N~|_1) <= M H    (A0~ adds one rounding),
@@ -105,8 +109,9 @@ struct Exact {
       out[e1x + k] = values[3 + k] - values[k], out[e2x + k] = values[6 + k] - values[k];
       l1[0] += std::fabs(out[e1x + k]), l1[1] += std::fabs(out[e2x + k]);
     }
-    // rounded up: each sum of three is within 2u of exact, and so is the floor's
-    out[e_sum] = std::fmax(l1[0], l1[1]) * (1.f + 0x1p-20f);
+    // rounded up: each sum of three is within 2u of exact, and so is the floor's; infinite
+    // for a triangle beyond the range rule (see above)
+    out[e_sum] = out[radius] <= 0x1p32f ? std::fmax(l1[0], l1[1]) * (1.f + 0x1p-20f) : simd::inf;
     out[s_floor] = (out[e_sum] + 1.f) * 0x1p-147f * (1.f + 0x1p-20f);
     return 0;
   }
@@ -115,7 +120,7 @@ struct Exact {
   struct RayData {
     using F = typename simd::lanes<Arch>::F;
     simd::RayLanes<Arch> ray;
-    F s_scale;  // 2^-20 |d|_1: B = s_scale M E + the triangle's floor
+    F s_scale;  // 2^-20 |d|_1 (inf beyond the range rule): B = s_scale M E + the triangle's floor
     F d_max;    // |d|_inf
     F o_max;    // |o|_inf
   };
@@ -123,10 +128,12 @@ struct Exact {
   static RayData<Arch> prepare(const simd::RayLanes<Arch>& ray, int /*ray_axis*/) {
     using F = typename simd::lanes<Arch>::F;
     const F l1 = simd::abs(ray.d[0]) + simd::abs(ray.d[1]) + simd::abs(ray.d[2]);
-    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    using simd::max;
     const F d_max = max(simd::abs(ray.d[0]), max(simd::abs(ray.d[1]), simd::abs(ray.d[2])));
     const F o_max = max(simd::abs(ray.o[0]), max(simd::abs(ray.o[1]), simd::abs(ray.o[2])));
-    return {ray, l1 * F(0x1p-20f), d_max, o_max};
+    // the range rule (see above): a ray beyond it gets an infinite s_scale
+    const F s_scale = simd::select((l1 <= F(0x1p28f)) & (o_max <= F(0x1p32f)), l1 * F(0x1p-20f), F(simd::inf));
+    return {ray, s_scale, d_max, o_max};
   }
 
   template <bool Cull, class Arch, class Fetch>
@@ -135,7 +142,7 @@ struct Exact {
     using F = typename simd::lanes<Arch>::F;
     using M = typename simd::lanes<Arch>::M;
     const auto& r = rd.ray;
-    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    using simd::max, simd::min;
     hit.t = F(simd::inf), hit.U = F(0.f);
 
     // the edge signs in Moller-Trumbore's form (see above)
@@ -147,32 +154,32 @@ struct Exact {
     const F s20 = simd::negate(simd::dot(simd::fields3(prim, e2x), R));
     const F s12 = den - s01 - s20;
     const F den_bound = rd.d_max * prim(den_err) + F(0x1p-140f);
-    const F abs_den = simd::abs(den);
+    [[maybe_unused]] const F abs_den = simd::abs(den);
 
     // M, first as |o|_inf + max |v| (one add; rounding is monotone, so |A0~| is at most
     // that), and only where that leaves a lane undecided, as |A0~|_inf itself
     F m = rd.o_max + prim(radius);
     M edges_hit, edges_miss, unsure;
+    // The signs relative to den~'s (with culling, negated: a front face has all three
+    // negative), and one bound b for all three (see above). The lane hits where the least
+    // exceeds b; it misses where the least is below -b and den's sign is certain: a hit's
+    // three signs are den's. (Lanes out of range have b infinite or NaN: neither holds.)
+    const auto relative = [&](F x) { return Cull ? simd::negate(x) : simd::xorsign(x, den); };
+    const F least = min(min(relative(s01), relative(s20)), relative(s12));
     const auto classify = [&] {
-      const F dm = rd.s_scale * m;
-      const F bound = dm * prim(e_sum) + prim(s_floor);
-      const F bound12 = bound * F(2.5f) + den_bound;
-      // false for inf and NaN; a finite den~ also keeps t~ = T~ / den~ meaningful
-      const M in_range = (dm <= F(0x1p100f)) & (bound <= F(0x1p100f)) & (abs_den <= F(0x1p100f));
-      const F nbound = simd::negate(bound), nbound12 = simd::negate(bound12);
-      const M pos = (s01 > bound) & (s12 > bound12) & (s20 > bound);
-      const M neg = (s01 < nbound) & (s12 < nbound12) & (s20 < nbound);
-      const M some_pos = (s01 > bound) | (s12 > bound12) | (s20 > bound);
-      const M some_neg = (s01 < nbound) | (s12 < nbound12) | (s20 < nbound);
-      // a front face has d.N < 0, so all three negative; a certain positive sign rules it out
-      edges_hit = in_range & (Cull ? neg : (pos | neg));
-      edges_miss = in_range & (Cull ? some_pos : (some_pos & some_neg));
+      const F bound = rd.s_scale * m * prim(e_sum) + prim(s_floor);
+      const F b = bound * F(2.5f) + den_bound;
+      edges_hit = least > b;
+      edges_miss = least < simd::negate(b);
+      if constexpr (!Cull) edges_miss = edges_miss & (abs_den > den_bound);
       unsure = valid & !edges_hit & !edges_miss;
     };
     const auto tighten = [&] { m = max(simd::abs(a0[0]), max(simd::abs(a0[1]), simd::abs(a0[2]))); };
     classify();
     bool tight = false;
-    if (simd::any(unsure)) {
+    // (the rare paths are marked unlikely so that GCC keeps the loop's values in
+    // registers and spills them only around decide_lanes' call)
+    if (simd::any(unsure)) [[unlikely]] {
       tighten(), tight = true;
       classify();
     }
@@ -184,14 +191,18 @@ struct Exact {
       const auto depth = [&] { return simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), den_bound, r); };
       simd::ExactDepth<Arch> z = depth();
       const auto undecided = [&] { return accept & !(z.sure & (z.inside | z.outside)); };
-      if (!tight && simd::any(undecided())) tighten(), z = depth();
+      if (!tight && simd::any(undecided())) [[unlikely]] tighten(), z = depth();
       unsure = unsure | undecided();
       accept = accept & z.sure & z.inside;
       hit.t = z.t;
       hit.U = z.err;
     }
-    if (simd::any(unsure)) {
-      const simd::LaneAnswers<Arch> d = decide_lanes<Cull, Arch>(unsure, r, prim, {accept, hit.t, hit.U});
+    if (simd::any(unsure)) [[unlikely]] {
+      // the vertices by value: the fetch's address would otherwise escape, and the loop
+      // would keep it in memory
+      simd::LaneArray<Arch> v[9];
+      for (int f = 0; f < 9; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
+      const simd::LaneAnswers<Arch> d = decide_lanes<Cull, Arch>(unsure, r, v, {accept, hit.t, hit.U});
       accept = d.accept, hit.t = d.t, hit.U = d.err;
     }
     hit.V = F(0.f);
@@ -201,12 +212,11 @@ struct Exact {
 
   // Lane by lane, for the lanes in `which`: exact_lane::decide. Rare on any but
   // adversarial rays, and kept out of the loop it would otherwise be flattened into.
-  template <bool Cull, class Arch, class Fetch>
+  template <bool Cull, class Arch>
   [[gnu::noinline]] static simd::LaneAnswers<Arch> decide_lanes(typename simd::lanes<Arch>::M which,
-                                                                 const simd::RayLanes<Arch>& r, const Fetch& prim,
+                                                                 const simd::RayLanes<Arch>& r,
+                                                                 const simd::LaneArray<Arch> (&v)[9],
                                                                  simd::LaneAnswers<Arch> in) {
-    simd::LaneArray<Arch> v[9];
-    for (int f = 0; f < 9; ++f) v[f] = simd::LaneArray<Arch>(prim(f));
     return simd::decide_each_lane<Arch>(which, r, in, [&](const simd::ScalarRay& ray, std::size_t j) {
       float tri[9];
       for (int f = 0; f < 9; ++f) tri[f] = v[f][j];

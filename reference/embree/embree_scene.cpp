@@ -135,21 +135,23 @@ namespace {
 // a ray Embree would reject, one it never hits (tnear > tfar). Masking the lane off is not
 // enough: without a native 16-wide intersector (an AVX2 CPU) Embree runs rtcIntersect16
 // through its stream filter, which ignores `valid` and asserts RayK::valid on every lane.
+// Returns whether ray i was accepted.
 template <class Ray, class Lane>
-void put_ray(Ray& ray, Lane lane, const RayView& r, std::size_t i) {
+bool put_ray(Ray& ray, Lane lane, const RayView& r, std::size_t i) {
   const bool ok = accepted(r, i);
   lane(ray.org_x) = ok ? r.org_x[i] : 0.f, lane(ray.org_y) = ok ? r.org_y[i] : 0.f;
   lane(ray.org_z) = ok ? r.org_z[i] : 0.f, lane(ray.dir_x) = ok ? r.dir_x[i] : 1.f;
   lane(ray.dir_y) = ok ? r.dir_y[i] : 0.f, lane(ray.dir_z) = ok ? r.dir_z[i] : 0.f;
   lane(ray.tnear) = ok ? r.tnear[i] : 1.f, lane(ray.tfar) = ok ? r.tfar[i] : 0.f;
+  return ok;
 }
 
 template <class RH>
 void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::size_t n, std::size_t K) {
   for (std::size_t j = 0; j < K; ++j) {
     const std::size_t i = base + (j < n ? j : 0);
-    valid[j] = j < n && accepted(r, i) ? -1 : 0;
-    put_ray(rh.ray, [j](auto& field) -> float& { return field[j]; }, r, i);
+    const bool ok = put_ray(rh.ray, [j](auto& field) -> float& { return field[j]; }, r, i);
+    valid[j] = j < n && ok ? -1 : 0;
     rh.ray.time[j] = 0, rh.ray.mask[j] = 0xffffffffu, rh.ray.id[j] = 0, rh.ray.flags[j] = 0;
     rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID, rh.hit.primID[j] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
@@ -159,12 +161,13 @@ void fill_packet(RH& rh, int* valid, const RayView& r, std::size_t base, std::si
 }  // namespace
 
 namespace {
-// Ray i of `r` as one Embree ray, with no hit yet.
-void fill_ray(RTCRayHit& rh, const RayView& r, std::size_t i) {
-  put_ray(rh.ray, [](float& field) -> float& { return field; }, r, i);
+// Ray i of `r` as one Embree ray, with no hit yet; whether Embree may see it (put_ray).
+bool fill_ray(RTCRayHit& rh, const RayView& r, std::size_t i) {
+  const bool ok = put_ray(rh.ray, [](float& field) -> float& { return field; }, r, i);
   rh.ray.time = 0, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return ok;
 }
 }  // namespace
 
@@ -215,8 +218,7 @@ void Scene::intersect(const RayView& r, const HitView& h, Api api) const {
     case Api::one:
       for (std::size_t i = 0; i < r.count; ++i) {
         RTCRayHit rh;
-        fill_ray(rh, r, i);
-        if (accepted(r, i)) rtcIntersect1(I.scene, &ctx, &rh);
+        if (fill_ray(rh, r, i)) rtcIntersect1(I.scene, &ctx, &rh);
         store(i, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
       }
       break;
@@ -274,9 +276,9 @@ void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) con
   if (api == Api::one) {
     for (std::size_t i = 0; i < r.count; ++i) {
       RTCRay ray;
-      put_ray(ray, [](float& field) -> float& { return field; }, r, i);
+      const bool ok = put_ray(ray, [](float& field) -> float& { return field; }, r, i);
       ray.time = 0, ray.mask = 0xffffffffu, ray.id = 0, ray.flags = 0;
-      if (accepted(r, i)) rtcOccluded1(impl_->scene, &ctx, &ray);
+      if (ok) rtcOccluded1(impl_->scene, &ctx, &ray);
       out[i] = ray.tfar == -inf ? 1 : 0;
     }
     return;
@@ -287,8 +289,8 @@ void Scene::occluded(const RayView& r, std::span<std::uint8_t> out, Api api) con
     alignas(64) RTCRay16 ray;
     for (std::size_t j = 0; j < 16; ++j) {
       const std::size_t i = b + (j < n ? j : 0);
-      valid[j] = j < n && accepted(r, i) ? -1 : 0;
-      put_ray(ray, [j](auto& field) -> float& { return field[j]; }, r, i);
+      const bool ok = put_ray(ray, [j](auto& field) -> float& { return field[j]; }, r, i);
+      valid[j] = j < n && ok ? -1 : 0;
       ray.time[j] = 0, ray.mask[j] = 0xffffffffu;
       ray.id[j] = 0, ray.flags[j] = 0;
     }

@@ -32,7 +32,8 @@ sanitize:
 
 # ThreadSanitizer over the thread-safety tests (concurrent first use and queries, every
 # layout and scene model).
-tsan: deps
+tsan:
+	@bash cmake/install-deps.sh clang
 	@cmake --preset tsan >/dev/null
 	@cmake --build --preset tsan -j $(JOBS)
 	@ctest --preset tsan

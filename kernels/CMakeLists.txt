@@ -57,7 +57,10 @@ target_compile_options(polyhit_kernel_bodies INTERFACE -ffp-contract=off)
 
 # One translation unit per (ISA, kind), each compiled with that ISA's flags only.
 include(${PROJECT_SOURCE_DIR}/cmake/Isas.cmake)
-foreach(isa IN LISTS POLYHIT_ISAS)
+message(STATUS "polyhit kernels for: ${POLYHIT_KERNEL_ISAS}")
+foreach(isa IN LISTS POLYHIT_KERNEL_ISAS)
+  string(TOUPPER ${isa} ISA)
+  target_compile_definitions(polyhit_kernels PRIVATE POLYHIT_KERNELS_${ISA}=1)
   foreach(KIND triangles polygons)
     set(ARCH "${POLYHIT_ARCH_${isa}}")
     set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/kernels_${isa}_${KIND}.cpp)

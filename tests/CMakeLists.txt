@@ -202,11 +202,13 @@ endif()
 add_test(NAME find_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work "-DEXTRA_FLAGS=${consumer_flags}"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
 # No ISA's translation unit exports a merge-able symbol that another ISA could take over.
+string(REPLACE ";" "|" kernel_isas "${POLYHIT_KERNEL_ISAS}")
 add_test(NAME isa_symbols_are_private
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:polyhit_kernels>,|>"
+                 "-DISAS=${kernel_isas}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/isa_symbols.cmake)
 
 # A short fuzz against Embree (the sanitizer and coverage builds run a tenth of it).
@@ -259,7 +261,7 @@ foreach(isa sse4_2 avx2)
   foreach(t triangle_cases_test polygon_cases_test agreement_test)
     add_test(NAME ${t}_POLYHIT_ISA_${isa} COMMAND ${t})
     set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}"
-                         SKIP_REGULAR_EXPRESSION "this CPU lacks it, so the forced run is skipped")
+                         SKIP_REGULAR_EXPRESSION "so the forced run is skipped")
   endforeach()
 endforeach()
 # fuzz and sweep JSON go through the same whole-or-nothing writer as the CLI's CSV

@@ -15,7 +15,7 @@ namespace {
 class IsaIdentity : public ::testing::TestWithParam<Isa> {
  protected:
   void SetUp() override {
-    if (!is_supported(GetParam())) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
+    if (!is_supported(GetParam())) GTEST_SKIP() << "this CPU or this build lacks " << to_string(GetParam());
   }
   // 10^6 random rays and 10^5 rays at edges and vertices, plus invalid ones
   static scenes::RaySet workload(const scenes::Mesh& m, std::uint64_t seed) {

@@ -2,7 +2,7 @@
 # that ISA's architecture. Anything else (a helper with external linkage, a std template
 # instantiated on plain floats) could win the linker's merge with a copy compiled for
 # another ISA, and then run AVX-512 code on a CPU without it.
-#   -DNM=... -DOBJECTS=<|-separated list>
+#   -DNM=... -DOBJECTS=<|-separated list> -DISAS=<|-separated list of the ISAs compiled in>
 string(REPLACE "|" ";" objects "${OBJECTS}")
 set(bad "")
 set(checked 0)
@@ -31,8 +31,11 @@ foreach(obj IN LISTS objects)
     endif()
   endforeach()
 endforeach()
-if(NOT checked EQUAL 8)
-  message(FATAL_ERROR "expected 8 per-ISA objects (4 ISAs x triangles, polygons), found ${checked}")
+string(REPLACE "|" ";" isas "${ISAS}")
+list(LENGTH isas n_isas)
+math(EXPR expected "2 * ${n_isas}")
+if(NOT checked EQUAL expected)
+  message(FATAL_ERROR "expected ${expected} per-ISA objects (${ISAS} x triangles, polygons), found ${checked}")
 endif()
 if(bad)
   message(FATAL_ERROR "weak symbols that do not name their ISA:${bad}")

@@ -23,7 +23,7 @@ struct Param {
 class PolygonCases : public ::testing::TestWithParam<Param> {
  protected:
   void SetUp() override {
-    if (!is_supported(GetParam().isa)) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam().isa);
+    if (!is_supported(GetParam().isa)) GTEST_SKIP() << "this CPU or this build lacks " << to_string(GetParam().isa);
   }
   PolygonTest test() const { return GetParam().test; }
   Hits one(Vec3 o, Vec3 d, float tn = 0.f, float tf = inf, bool cull = false,

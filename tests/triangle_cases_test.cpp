@@ -26,7 +26,7 @@ struct Param {
 class TriangleCases : public ::testing::TestWithParam<Param> {
  protected:
   void SetUp() override {
-    if (!is_supported(GetParam().isa)) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam().isa);
+    if (!is_supported(GetParam().isa)) GTEST_SKIP() << "this CPU or this build lacks " << to_string(GetParam().isa);
   }
   // Traces one ray against the unit triangle, with both layouts, and checks they agree.
   Hits one(Vec3 o, Vec3 d, float tn = 0.f, float tf = inf, bool cull = false,

@@ -38,6 +38,39 @@ Isa cpu_best() {
 int rank(Isa isa) { return static_cast<int>(isa); }
 }  // namespace
 
+// POLYHIT_ISAS (cmake/Isas.cmake) defines POLYHIT_KERNELS_<ISA> for each ISA compiled in.
+bool is_compiled(Isa isa) {
+  switch (isa) {
+    case Isa::scalar: return true;
+#ifdef POLYHIT_KERNELS_SSE4_2
+    case Isa::sse4_2: return true;
+#endif
+#ifdef POLYHIT_KERNELS_AVX2
+    case Isa::avx2: return true;
+#endif
+#ifdef POLYHIT_KERNELS_AVX512
+    case Isa::avx512: return true;
+#endif
+    case Isa::best: return true;
+    default: return false;
+  }
+}
+
+namespace {
+// The best ISA both compiled in and run by this CPU.
+Isa usable_best() {
+  for (Isa isa : {Isa::avx512, Isa::avx2, Isa::sse4_2})
+    if (is_compiled(isa) && rank(isa) <= rank(cpu_best())) return isa;
+  return Isa::scalar;
+}
+
+std::string why_unsupported(Isa isa) {
+  if (!is_compiled(isa))
+    return "this build of polyhit has no " + std::string(to_string(isa)) + " kernels (POLYHIT_ISAS)";
+  return "this CPU does not support " + std::string(to_string(isa));
+}
+}  // namespace
+
 int lane_count(Isa isa) {
   switch (isa) {
     case Isa::scalar: return 1;
@@ -49,7 +82,7 @@ int lane_count(Isa isa) {
   return 1;
 }
 
-bool is_supported(Isa isa) { return isa == Isa::best || rank(isa) <= rank(cpu_best()); }
+bool is_supported(Isa isa) { return isa == Isa::best || (is_compiled(isa) && rank(isa) <= rank(cpu_best())); }
 
 std::vector<Isa> supported_isas() {
   std::vector<Isa> out;
@@ -64,18 +97,18 @@ Isa best_isa() {
     if (!isa) throw Error(std::string("POLYHIT_ISA=") + env + ": unknown ISA (scalar, sse4_2, avx2, avx512, best)");
     if (*isa != Isa::best) {
       if (!is_supported(*isa))
-        throw Error(std::string("POLYHIT_ISA=") + env + ": this CPU does not support " + std::string(to_string(*isa)));
+        throw Error(std::string("POLYHIT_ISA=") + env + ": " + why_unsupported(*isa));
       return *isa;
     }
   }
-  return cpu_best();
+  return usable_best();
 }
 
 Isa resolve_isa(Isa requested) {
   if (requested == Isa::best) return best_isa();
   if (!is_supported(requested))
-    throw Error("ISA " + std::string(to_string(requested)) + " is not supported by this CPU (best: " +
-                std::string(to_string(cpu_best())) + ")");
+    throw Error("ISA " + std::string(to_string(requested)) + ": " + why_unsupported(requested) +
+                " (best: " + std::string(to_string(usable_best())) + ")");
   return requested;
 }
 

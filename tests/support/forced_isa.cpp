@@ -1,5 +1,6 @@
 // The tests ctest runs with POLYHIT_ISA forced (tests/CMakeLists.txt) skip, not fail, on a
-// CPU without that ISA, where every query would throw: ctest then reports them skipped.
+// CPU without that ISA (or a build without it: POLYHIT_ISAS), where every query would
+// throw: ctest then reports them skipped.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,7 +16,7 @@ class ForcedIsa : public ::testing::Environment {
     if (!env || !*env) return;
     const auto isa = polyhit::parse_isa(env);
     if (isa && *isa != polyhit::Isa::best && !polyhit::is_supported(*isa))
-      GTEST_SKIP() << "POLYHIT_ISA=" << env << ": this CPU lacks it, so the forced run is skipped";
+      GTEST_SKIP() << "POLYHIT_ISA=" << env << ": this CPU or this build lacks it, so the forced run is skipped";
   }
 };
 

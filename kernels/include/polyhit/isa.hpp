@@ -15,15 +15,20 @@ std::optional<Isa> parse_isa(std::string_view name);
 // Lanes per ray packet: 1, 4, 8, 16 (best: the width of best_isa()).
 int lane_count(Isa isa);
 
-// The ISAs this CPU can run, scalar first.
+// Whether this build has kernels for `isa` (the CMake option POLYHIT_ISAS; by default all
+// of them; scalar and best always).
+bool is_compiled(Isa isa);
+
+// The ISAs that are compiled in and that this CPU can run, scalar first.
 std::vector<Isa> supported_isas();
 bool is_supported(Isa isa);
 
-// The best ISA this CPU has, unless the environment variable POLYHIT_ISA names another.
+// The best supported ISA, unless the environment variable POLYHIT_ISA names another.
 Isa best_isa();
 
 // Turns a requested ISA into the one that runs: `best` becomes best_isa(); an ISA the
-// CPU lacks throws polyhit::Error naming it (never an illegal instruction).
+// CPU lacks, or the build left out, throws polyhit::Error naming it (never an illegal
+// instruction).
 Isa resolve_isa(Isa requested);
 
 }  // namespace polyhit

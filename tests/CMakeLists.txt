@@ -21,6 +21,7 @@ polyhit_test(exact_polygon_test)
 # the exact refinement's SIMD rounding certificate, compiled once per SIMD ISA as the
 # kernels are (cmake/Isas.cmake), each case skipped on a CPU without its ISA
 include(${PROJECT_SOURCE_DIR}/cmake/Isas.cmake)
+string(REPLACE ";" "|" kernel_isas "${POLYHIT_KERNEL_ISAS}")  # the ISAs compiled in, for the tests below
 set(rounding_sources)
 foreach(isa sse4_2 avx2 avx512)
   set(ISA ${isa})
@@ -61,6 +62,7 @@ polyhit_test(fill_rule_test)
 polyhit_test(embree_adapter_test)
 target_link_libraries(embree_adapter_test PRIVATE polyhit_embree)
 polyhit_test(soup_errors_test)
+target_compile_definitions(soup_errors_test PRIVATE "POLYHIT_TEST_KERNEL_ISAS=\"${kernel_isas}\"")
 polyhit_test(weights_test)
 polyhit_test(threads_test)
 polyhit_test(oracle_margin_test)
@@ -205,7 +207,6 @@ add_test(NAME find_package_consumer
                  -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
 # No ISA's translation unit exports a merge-able symbol that another ISA could take over.
-string(REPLACE ";" "|" kernel_isas "${POLYHIT_KERNEL_ISAS}")
 add_test(NAME isa_symbols_are_private
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:polyhit_kernels>,|>"
                  "-DISAS=${kernel_isas}"
@@ -274,8 +275,9 @@ add_test(NAME info_scene_spot COMMAND polyhit info --scene ${CMAKE_CURRENT_SOURC
 set_tests_properties(info_scene_spot PROPERTIES PASS_REGULAR_EXPRESSION
                      "faces: 5856 \\(3 vertices: 5856\\).*closed: yes \\(0 boundary.*automatic model: embree.*watertight: soup 36 blocks [0-9]+ embree [0-9]+")
 add_test(NAME info_shows_POLYHIT_ISA COMMAND polyhit info)
-set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=sse4_2"
-                     PASS_REGULAR_EXPRESSION "best: sse4_2 \\(POLYHIT_ISA=sse4_2\\)")
+# (scalar: the one ISA every build has, POLYHIT_ISAS)
+set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=scalar"
+                     PASS_REGULAR_EXPRESSION "best: scalar \\(POLYHIT_ISA=scalar\\)")
 # reproducers for the ISA judged, not only for scalar (--isa best once wrote none)
 foreach(isa scalar best)
   add_test(NAME fuzz_reproducers_${isa}

@@ -25,7 +25,9 @@ foreach(obj IN LISTS objects)
     if(line MATCHES "^[0-9a-f]* [WVu] (.*)$")
       set(name "${CMAKE_MATCH_1}")
       string(FIND "${name}" "${arch_${isa}}" at)
-      if(at EQUAL -1 AND NOT name STREQUAL "DW.ref.__gxx_personality_v0")
+      # typeinfo is data, never run: clang's UBSan (-fsanitize=function) emits it for the
+      # function types of indirect calls
+      if(at EQUAL -1 AND NOT name STREQUAL "DW.ref.__gxx_personality_v0" AND NOT name MATCHES "^typeinfo (name )?for ")
         string(APPEND bad "\n  ${isa}: ${name}")
       endif()
     endif()

@@ -172,6 +172,30 @@ TEST(SoupErrors, NamesRoundTripAndUnknownNamesAreRefused) {
   EXPECT_FALSE(parse_isa("avx1024").has_value());
 }
 
+// POLYHIT_TEST_KERNEL_ISAS: the list CMake compiled the kernels for (cmake/Isas.cmake).
+TEST(SoupErrors, AnIsaLeftOutOfTheBuildIsNeverPickedAndIsRefusedByName) {
+  const std::string built = "|" + std::string(POLYHIT_TEST_KERNEL_ISAS) + "|";
+  const TriangleSoup soup = make_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  Rays rays;
+  rays.add({0.2f, 0.2f, 1}, {0, 0, -1});
+  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512}) {
+    const bool in_build = built.find("|" + std::string(to_string(isa)) + "|") != std::string::npos;
+    EXPECT_EQ(is_compiled(isa), in_build) << to_string(isa);
+    if (!in_build) {
+      EXPECT_FALSE(is_supported(isa)) << to_string(isa);
+      TriangleOptions options;
+      options.isa = isa;
+      Hits hits(1);
+      EXPECT_EQ(error_of([&] { intersect(soup, rays.view(), hits.view(), options); }),
+                "ISA " + std::string(to_string(isa)) + ": this build of polyhit has no " + std::string(to_string(isa)) +
+                    " kernels (POLYHIT_ISAS) (best: " + std::string(to_string(best_isa())) + ")");
+    }
+  }
+  EXPECT_TRUE(is_compiled(Isa::scalar));
+  EXPECT_TRUE(is_compiled(best_isa())) << to_string(best_isa());
+  for (Isa isa : supported_isas()) EXPECT_TRUE(is_compiled(isa)) << to_string(isa);
+}
+
 TEST(SoupErrors, BytesPerPrimitiveCountWhatEachTestStores) {
   EXPECT_EQ(bytes_per_primitive(TriangleTest::watertight), 36u);       // three vertices
   EXPECT_EQ(bytes_per_primitive(TriangleTest::moller_trumbore), 52u);  // v0, two edges, the normal, its L1 norm

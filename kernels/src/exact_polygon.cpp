@@ -4,6 +4,7 @@
 // triangle test's crossing signs under the tie rule (the diagonals' signs cancel, so the
 // sum is the winding number of the boundary about the perturbed line).
 #include "polyhit/polygon/exact_lane.hpp"
+#include "polyhit/polygon/exact.hpp"
 
 #include "exact_arith.hpp"
 
@@ -242,3 +243,35 @@ void refine(const Ray& r, const Poly& p, float& t, float& u, float& v, std::uint
 }
 
 }  // namespace polyhit::polygon::exact_lane
+
+// The method's hooks (polygon/exact.hpp), here so that no ISA's TU defines them.
+namespace polyhit::polygon {
+
+namespace {
+// The record as exact_lane reads it: the head's plane (ExactRule's nx.., cx..), the slots.
+template <bool EvenOdd>
+exact_lane::Poly poly(const simd::PrimRecord& p) {
+  using R = ExactRule<EvenOdd>;
+  return {p.head + R::nx, p.head + R::cx, p.slots, p.count};
+}
+}  // namespace
+
+template <bool EvenOdd>
+int ExactRule<EvenOdd>::order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b) {
+  return exact_lane::compare_t(ray, poly<EvenOdd>(a), poly<EvenOdd>(b));
+}
+
+template <bool EvenOdd>
+void ExactRule<EvenOdd>::refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u,
+                                float& v, std::uint32_t& fan) {
+  exact_lane::refine(ray, poly<EvenOdd>(prim), t, u, v, fan);
+}
+
+template int ExactRule<false>::order_t(const exact_lane::Ray&, const simd::PrimRecord&, const simd::PrimRecord&);
+template int ExactRule<true>::order_t(const exact_lane::Ray&, const simd::PrimRecord&, const simd::PrimRecord&);
+template void ExactRule<false>::refine(const exact_lane::Ray&, const simd::PrimRecord&, float&, float&, float&,
+                                       std::uint32_t&);
+template void ExactRule<true>::refine(const exact_lane::Ray&, const simd::PrimRecord&, float&, float&, float&,
+                                      std::uint32_t&);
+
+}  // namespace polyhit::polygon

@@ -2,6 +2,7 @@
 // then GMP rationals. Every formula is written once over the number type R, so that the
 // filter and the exact fallback evaluate the same polynomials.
 #include "polyhit/triangle/exact_lane.hpp"
+#include "polyhit/triangle/exact.hpp"
 
 #include "exact_arith.hpp"
 
@@ -184,3 +185,18 @@ void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
 }
 
 }  // namespace polyhit::triangle::exact_lane
+
+// The method's hooks (triangle/exact.hpp), here so that no ISA's TU defines them.
+namespace polyhit::triangle {
+
+int Exact::order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b) {
+  return exact_lane::compare_t(ray, a.head, b.head);
+}
+
+void Exact::refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
+                   std::uint32_t& fan) {
+  exact_lane::refine(ray, prim.head, t, u, v);
+  fan = 0;
+}
+
+}  // namespace polyhit::triangle

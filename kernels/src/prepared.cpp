@@ -52,6 +52,10 @@ std::size_t Blocks::bytes() const {
   return b;
 }
 
+simd::PrimRecord Prepared::record(std::size_t p) const {
+  return {head.data() + p * head_floats, slot_floats ? slots.data() + slot_offset[p] : nullptr, count[p]};
+}
+
 const Blocks& Prepared::blocks() const {
   std::call_once(blocks_once_, [this] {
     std::vector<std::size_t> order(prims);

@@ -74,10 +74,9 @@ struct Prepared {
   aligned_vector<float> slots;
   bool uses_key = false;
 
-  // Primitive p's stored data, as the exact tests' hooks read it.
-  simd::PrimRecord record(std::size_t p) const {
-    return {head.data() + p * head_floats, slot_floats ? slots.data() + slot_offset[p] : nullptr, count[p]};
-  }
+  // Primitive p's stored data, as the exact tests' hooks read it. Out of line (prepared.cpp):
+  // an inline member would be one weak symbol for every ISA's TU (simd/lanes.hpp).
+  simd::PrimRecord record(std::size_t p) const;
 
   const Blocks& blocks() const;           // built once, on first use
   // Blocks in index order, block b holding primitives [16 b, 16 b + 16): for leaf calls

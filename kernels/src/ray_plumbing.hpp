@@ -86,9 +86,9 @@ inline void emit_occluded(const Job& job, std::size_t i, bool hit) {
   else if (!job.keep_closer) job.occluded[i] = 0;
 }
 
-}  // namespace
-
 // What a ray that hits nothing gets written (an invalid ray, say: ray_is_valid is false).
+// In here too: its template arguments name no ISA, so its lambda would be one weak symbol
+// for every ISA's TU.
 template <bool AnyHit>
 auto miss_writer(const Job& job) {
   return [&job](std::size_t i) {
@@ -96,6 +96,8 @@ auto miss_writer(const Job& job) {
     else emit_miss(job, i);
   };
 }
+
+}  // namespace
 
 // W rays gathered into aligned lanes. Lanes past `n` repeat ray 0 and are not valid.
 template <class Arch>

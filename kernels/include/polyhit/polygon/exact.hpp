@@ -233,16 +233,12 @@ struct ExactRule {
     });
   }
 
-  static exact_lane::Poly poly(const simd::PrimRecord& p) { return {p.head + nx, p.head + cx, p.slots, p.count}; }
-
-  // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output.
-  static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b) {
-    return exact_lane::compare_t(ray, poly(a), poly(b));
-  }
+  // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output. Defined,
+  // for both fill rules, in kernels/src/exact_polygon.cpp: inline, each would be one weak
+  // symbol for every ISA's TU (simd/lanes.hpp).
+  static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b);
   static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
-                     std::uint32_t& fan) {
-    exact_lane::refine(ray, poly(prim), t, u, v, fan);
-  }
+                     std::uint32_t& fan);
 };
 
 // The registry's method (nonzero); the drivers run ExactRule<true> for Fill::even_odd.

@@ -224,15 +224,12 @@ struct Exact {
     });
   }
 
-  // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output.
-  static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b) {
-    return exact_lane::compare_t(ray, a.head, b.head);
-  }
+  // The drivers' hooks (exact_order): the sign of t_a - t_b, and the hit's output. Defined
+  // in kernels/src/exact_triangle.cpp: inline, each would be one weak symbol for every
+  // ISA's TU (simd/lanes.hpp).
+  static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b);
   static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
-                     std::uint32_t& fan) {
-    exact_lane::refine(ray, prim.head, t, u, v);
-    fan = 0;
-  }
+                     std::uint32_t& fan);
   // A packet's final hits at once (lanes with a null head have none; fan stays 0).
   template <class Arch>
   static void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const* heads, float* t, float* u,

@@ -1,6 +1,29 @@
 # polyhit::kernels: the static library.
 
-add_library(polyhit_kernels STATIC
+add_library(polyhit_kernels STATIC)
+
+# One translation unit per (ISA, kind), each compiled with that ISA's flags only. They are
+# the build's longest compiles (minutes each; polygons the longest, wide ISAs the longer),
+# so they come first, longest first: make -j then overlaps the short ones with them.
+include(${PROJECT_SOURCE_DIR}/cmake/Isas.cmake)
+message(STATUS "polyhit kernels for: ${POLYHIT_KERNEL_ISAS}")
+set(longest_first ${POLYHIT_KERNEL_ISAS})
+list(REVERSE longest_first)
+foreach(KIND polygons triangles)
+  foreach(isa IN LISTS longest_first)
+    set(ARCH "${POLYHIT_ARCH_${isa}}")
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/kernels_${isa}_${KIND}.cpp)
+    configure_file(src/instantiate.cpp.in ${out} @ONLY)
+    target_sources(polyhit_kernels PRIVATE ${out})
+    set_source_files_properties(${out} PROPERTIES COMPILE_OPTIONS "${POLYHIT_FLAGS_${isa}}")
+  endforeach()
+endforeach()
+foreach(isa IN LISTS POLYHIT_KERNEL_ISAS)
+  string(TOUPPER ${isa} ISA)
+  target_compile_definitions(polyhit_kernels PRIVATE POLYHIT_KERNELS_${ISA}=1)
+endforeach()
+
+target_sources(polyhit_kernels PRIVATE
   src/all_hits.cpp
   src/closed_mesh.cpp
   src/convexity.cpp
@@ -54,18 +77,3 @@ add_library(polyhit::kernel_bodies ALIAS polyhit_kernel_bodies)
 set_target_properties(polyhit_kernel_bodies PROPERTIES EXPORT_NAME kernel_bodies)
 target_link_libraries(polyhit_kernel_bodies INTERFACE polyhit_kernels xsimd)
 target_compile_options(polyhit_kernel_bodies INTERFACE -ffp-contract=off)
-
-# One translation unit per (ISA, kind), each compiled with that ISA's flags only.
-include(${PROJECT_SOURCE_DIR}/cmake/Isas.cmake)
-message(STATUS "polyhit kernels for: ${POLYHIT_KERNEL_ISAS}")
-foreach(isa IN LISTS POLYHIT_KERNEL_ISAS)
-  string(TOUPPER ${isa} ISA)
-  target_compile_definitions(polyhit_kernels PRIVATE POLYHIT_KERNELS_${ISA}=1)
-  foreach(KIND triangles polygons)
-    set(ARCH "${POLYHIT_ARCH_${isa}}")
-    set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/kernels_${isa}_${KIND}.cpp)
-    configure_file(src/instantiate.cpp.in ${out} @ONLY)
-    target_sources(polyhit_kernels PRIVATE ${out})
-    set_source_files_properties(${out} PROPERTIES COMPILE_OPTIONS "${POLYHIT_FLAGS_${isa}}")
-  endforeach()
-endforeach()

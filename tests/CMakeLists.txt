@@ -277,7 +277,11 @@ set_tests_properties(info_scene_spot PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME info_shows_POLYHIT_ISA COMMAND polyhit info)
 # (scalar: the one ISA every build has, POLYHIT_ISAS)
 set_tests_properties(info_shows_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=scalar"
-                     PASS_REGULAR_EXPRESSION "best: scalar \\(POLYHIT_ISA=scalar\\)")
+                     PASS_REGULAR_EXPRESSION "compiled ISAs: scalar.*best: scalar \\(POLYHIT_ISA=scalar\\)")
+# an unknown POLYHIT_ISA is refused before anything is printed
+add_test(NAME info_refuses_unknown_POLYHIT_ISA COMMAND polyhit info)
+set_tests_properties(info_refuses_unknown_POLYHIT_ISA PROPERTIES ENVIRONMENT "POLYHIT_ISA=avx1024"
+                     PASS_REGULAR_EXPRESSION "^polyhit: POLYHIT_ISA=avx1024: unknown ISA")
 # reproducers for the ISA judged, not only for scalar (--isa best once wrote none)
 foreach(isa scalar best)
   add_test(NAME fuzz_reproducers_${isa}

@@ -1,5 +1,5 @@
-// polyhit info [--scene FILE.obj]: the version, the ISAs this CPU supports and the one
-// `best` picks; with a scene, what the mesh is and what each scene model costs on it.
+// polyhit info [--scene FILE.obj]: the version, the ISAs compiled in, those this CPU
+// supports and the one `best` picks; with a scene, what the mesh is and what each scene model costs on it.
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -15,12 +15,17 @@ namespace polyhit::cli {
 namespace {
 
 void describe_isas() {
+  // first, so that a POLYHIT_ISA this build or CPU lacks is refused before any output
+  const Isa best = best_isa();
   std::cout << "polyhit " << version << "\n";
-  std::cout << "supported ISAs:";
+  std::cout << "compiled ISAs:";
+  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512})
+    if (is_compiled(isa)) std::cout << ' ' << to_string(isa);
+  std::cout << "\nsupported ISAs:";
   for (Isa isa : supported_isas()) std::cout << ' ' << to_string(isa);
-  std::cout << "\nbest: " << to_string(best_isa());
+  std::cout << "\nbest: " << to_string(best);
   if (const char* env = std::getenv("POLYHIT_ISA"); env && *env) std::cout << " (POLYHIT_ISA=" << env << ")";
-  std::cout << "\nlanes: " << lane_count(best_isa()) << "\n";
+  std::cout << "\nlanes: " << lane_count(best) << "\n";
 }
 
 void describe_scene(const std::string& path) {

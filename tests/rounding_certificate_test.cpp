@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 #include <vector>
+#include <xsimd/xsimd.hpp>
 
 #include "polyhit/polyhit.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
@@ -86,10 +87,16 @@ void check(std::uint64_t (*certificate)(const double*, const double*, std::size_
   EXPECT_GT(normal_uncertified, 100u);
 }
 
+// Whether this CPU runs the ISA: the certificates are compiled here for every SIMD ISA,
+// whatever the library's POLYHIT_ISAS left out (xsimd 8.1's conditions, as isa.cpp's).
 bool has(Isa isa) {
-  for (Isa i : supported_isas())
-    if (i == isa) return true;
-  return false;
+  const auto a = xsimd::available_architectures();
+  switch (isa) {
+    case Isa::sse4_2: return a.sse4_2;
+    case Isa::avx2: return a.fma3_avx2;
+    case Isa::avx512: return a.avx512bw && a.avx512dq && a.avx512cd && a.avx512f;
+    default: return true;
+  }
 }
 
 TEST(RoundingCertificate, Sse42CertifiesWhatTheScalarRuleDoes) {

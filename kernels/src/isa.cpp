@@ -57,10 +57,10 @@ bool is_compiled(Isa isa) {
 }
 
 namespace {
-// The best ISA both compiled in and run by this CPU.
+// The best supported ISA: compiled in and run by this CPU.
 Isa usable_best() {
   for (Isa isa : {Isa::avx512, Isa::avx2, Isa::sse4_2})
-    if (is_compiled(isa) && rank(isa) <= rank(cpu_best())) return isa;
+    if (is_supported(isa)) return isa;
   return Isa::scalar;
 }
 

@@ -1,5 +1,6 @@
 // polyhit info [--scene FILE.obj]: the version, the ISAs compiled in, those this CPU
-// supports and the one `best` picks; with a scene, what the mesh is and what each scene model costs on it.
+// supports and the one `best` picks; with a scene, what the mesh is and what each scene
+// model costs on it.
 #include <cstdlib>
 #include <iostream>
 #include <map>

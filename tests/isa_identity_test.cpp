@@ -108,7 +108,7 @@ TEST_P(IsaIdentity, EachRayGetsInAMixedPacketWhatItGetsAlone) {
   for (PolygonTest t : all_polygon_tests) expect_packet_independent(polygons, polys, t, GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, IsaIdentity, ::testing::Values(Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512),
+INSTANTIATE_TEST_SUITE_P(EveryIsa, IsaIdentity, ::testing::ValuesIn(all_isas),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 }  // namespace

@@ -178,7 +178,7 @@ TEST(SoupErrors, AnIsaLeftOutOfTheBuildIsNeverPickedAndIsRefusedByName) {
   const TriangleSoup soup = make_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   Rays rays;
   rays.add({0.2f, 0.2f, 1}, {0, 0, -1});
-  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512}) {
+  for (Isa isa : all_isas) {
     const bool in_build = built.find("|" + std::string(to_string(isa)) + "|") != std::string::npos;
     EXPECT_EQ(is_compiled(isa), in_build) << to_string(isa);
     if (!in_build) {

@@ -174,7 +174,7 @@ TEST_P(TriangleCases, OccludedIsTheAnyHitOfIntersect) {
 std::vector<Param> all_params() {
   std::vector<Param> out;
   for (TriangleTest t : all_triangle_tests)
-    for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512}) out.push_back({t, isa});
+    for (Isa isa : all_isas) out.push_back({t, isa});
   return out;
 }
 

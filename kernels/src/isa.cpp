@@ -21,8 +21,9 @@ std::string_view to_string(Isa isa) {
 }
 
 std::optional<Isa> parse_isa(std::string_view name) {
-  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512, Isa::best})
+  for (Isa isa : all_isas)
     if (name == to_string(isa)) return isa;
+  if (name == to_string(Isa::best)) return Isa::best;
   return std::nullopt;
 }
 
@@ -86,7 +87,7 @@ bool is_supported(Isa isa) { return isa == Isa::best || (is_compiled(isa) && ran
 
 std::vector<Isa> supported_isas() {
   std::vector<Isa> out;
-  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512})
+  for (Isa isa : all_isas)
     if (is_supported(isa)) out.push_back(isa);
   return out;
 }

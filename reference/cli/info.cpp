@@ -20,7 +20,7 @@ void describe_isas() {
   const Isa best = best_isa();
   std::cout << "polyhit " << version << "\n";
   std::cout << "compiled ISAs:";
-  for (Isa isa : {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512})
+  for (Isa isa : all_isas)
     if (is_compiled(isa)) std::cout << ' ' << to_string(isa);
   std::cout << "\nsupported ISAs:";
   for (Isa isa : supported_isas()) std::cout << ' ' << to_string(isa);

@@ -1,6 +1,7 @@
 // polyhit/isa.hpp: instruction sets the kernels are built for, and which this CPU runs.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -8,6 +9,9 @@
 namespace polyhit {
 
 enum class Isa { scalar, sse4_2, avx2, avx512, best };
+
+// Every concrete ISA (all but best), narrowest first: what POLYHIT_ISAS chooses among.
+inline constexpr std::array<Isa, 4> all_isas = {Isa::scalar, Isa::sse4_2, Isa::avx2, Isa::avx512};
 
 std::string_view to_string(Isa isa);
 std::optional<Isa> parse_isa(std::string_view name);

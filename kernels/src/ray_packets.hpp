@@ -120,11 +120,57 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
   }
 }
 
+// A packet's ray indices for the drivers that write ray by ray: the regrouped packet's
+// own, or, on the fast path, the W consecutive rays from `base` (filled only when asked).
+template <std::size_t W>
+struct PacketIds {
+  std::uint32_t* buffer;
+  const std::uint32_t* given;  // a regrouped packet's, or null
+  std::size_t base, n;
+  const std::uint32_t* operator()() const {
+    if (given) return given;
+    for (std::size_t j = 0; j < W; ++j) buffer[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
+    return buffer;
+  }
+};
+
+// Rays of packets whose valid lanes span several buckets wait here, 256 at a time, and
+// are then regrouped by for_each_packet into packets of one bucket (invalid ones get
+// their miss written).
+template <std::size_t W>
+struct PendingRays {
+  static constexpr std::size_t max = 256;
+  struct Packet {
+    std::size_t at, n;
+    int key;
+  };
+  std::uint32_t rays[max + W];
+  std::size_t count = 0;
+  std::uint32_t grouped[max + W];
+  Packet packets[max + W];  // at most one per ray
+  std::size_t packet_count = 0, next = 0;
+
+  template <class OnInvalid>
+  void regroup(const RayView& r, OnInvalid&& on_invalid) {
+    packet_count = next = 0;
+    std::size_t at = 0;
+    for_each_packet<W>(r, rays, count, true, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
+      for (std::size_t j = 0; j < m; ++j) grouped[at + j] = ids[j];
+      packets[packet_count++] = {at, m, k};
+      at += m;
+    });
+    count = 0;
+  }
+};
+
 // The rays of a job in packets of W, each handed to trace(lanes, valid, key, any, ids, n,
 // wrote): it returns the packet's Best (or sets `any`), or sets `wrote` once it wrote the
 // rays' results itself (ids() gives their indices). The soup's packets (soup_packets,
 // below) trace every primitive; the blocks model's (scene_drivers.hpp), the blocks their
-// rays may reach.
+// rays may reach. One call site of trace for both kinds of packet (the caller's W
+// consecutive rays, and the regrouped ones): flattened, each would be a copy of it. (Not
+// a call per packet: a soup's packets may each test one primitive, and passing the lanes
+// through memory then halves the throughput.)
 template <class Method, bool AnyHit, class Arch, class Trace>
 POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
   using L = lanes<Arch>;
@@ -132,26 +178,9 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
   constexpr std::size_t W = L::width;
   const RayView& r = job.rays;
   std::uint32_t idx[W];
-  // Rays of packets whose valid lanes span several buckets wait here, 256 at a time, and
-  // then go through the bucketing path, which regroups them into packets of one bucket.
-  constexpr std::size_t pending_max = 256;
-  std::uint32_t pending[pending_max + W];
-  std::size_t pending_count = 0;
+  PendingRays<W> pending;
   const auto on_invalid = miss_writer<AnyHit>(job);
   const bool bucket = buckets_by_axis<Method, Arch>(job.last - job.first);
-  const auto flush = [&] {
-    for_each_packet<W>(r, pending, pending_count, true, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
-      RayPacket<Arch> bucket;
-      bucket.gather(r, ids, m);
-      M any(false);
-      const simd::RayLanes<Arch> lanes_in = bucket.lanes_();
-      const M valid = simd::load_mask_lanes<Arch>(bucket.valid);
-      bool wrote = false;
-      const Best<Arch> best = trace(lanes_in, valid, k, any, [&] { return ids; }, m, wrote);
-      if (!wrote) scatter<Method, AnyHit, Arch>(job, best, any, ids, m);
-    });
-    pending_count = 0;
-  };
   // The fast path: W consecutive rays straight from the caller's arrays (a tail is
   // copied out first, so nothing past the end is read). A test that buckets rays by axis
   // takes it only when the packet's valid rays share one bucket. The pointers are read
@@ -161,43 +190,58 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
   const std::size_t count = rays.count;
   const HitView h = job.hits;
   const bool store_packets = h.t && h.u && h.v && h.prim && (h.fan || !Method::reports_fan) && !job.keep_closer;
-  for (std::size_t base = 0; base < count; base += W) {
-    const std::size_t n = count - base < W ? count - base : W;
-    // the rays' indices, for the paths that write ray by ray (not the full packet's stores)
-    const auto fill_idx = [&] {
-      for (std::size_t j = 0; j < W; ++j) idx[j] = static_cast<std::uint32_t>(base + (j < n ? j : 0));
-    };
+  std::size_t next_base = 0;
+  for (;;) {
     simd::RayLanes<Arch> lanes_in;
     M valid;
-    if (n == W) {
-      const float* const src[8] = {rays.org_x, rays.org_y, rays.org_z, rays.dir_x,
-                                   rays.dir_y,  rays.dir_z, rays.tnear, rays.tfar};
-      for (int a = 0; a < 3; ++a)
-        lanes_in.o[a] = simd::load_unaligned_lanes<Arch>(src[a] + base),
-        lanes_in.d[a] = simd::load_unaligned_lanes<Arch>(src[3 + a] + base);
-      lanes_in.tnear = simd::load_unaligned_lanes<Arch>(src[6] + base);
-      lanes_in.tfar = simd::load_unaligned_lanes<Arch>(src[7] + base);
-      valid = valid_lanes<Arch>(lanes_in);
-    } else {
-      fill_idx();
-      RayPacket<Arch> packet;
-      packet.gather(r, idx, n);
-      lanes_in = packet.lanes_();
-      valid = simd::load_mask_lanes<Arch>(packet.valid) & valid_lanes<Arch>(lanes_in);
-    }
     int key = 0;
-    if (bucket) key = uniform_axis_key<Arch>(lanes_in, valid);
-    if (key < 0) {
-      for (std::size_t j = 0; j < n; ++j) pending[pending_count++] = static_cast<std::uint32_t>(base + j);
-      if (pending_count >= pending_max) flush();
+    std::size_t base = 0, n;
+    const std::uint32_t* given = nullptr;  // a regrouped packet's rays
+    if (pending.next < pending.packet_count) {
+      const auto& p = pending.packets[pending.next++];
+      given = pending.grouped + p.at, n = p.n, key = p.key;
+      RayPacket<Arch> packet;
+      packet.gather(r, given, n);
+      lanes_in = packet.lanes_();
+      valid = simd::load_mask_lanes<Arch>(packet.valid);
+    } else if (next_base < count) {
+      base = next_base;
+      next_base += W;
+      n = count - base < W ? count - base : W;
+      if (n == W) {
+        const float* const src[8] = {rays.org_x, rays.org_y, rays.org_z, rays.dir_x,
+                                     rays.dir_y,  rays.dir_z, rays.tnear, rays.tfar};
+        for (int a = 0; a < 3; ++a)
+          lanes_in.o[a] = simd::load_unaligned_lanes<Arch>(src[a] + base),
+          lanes_in.d[a] = simd::load_unaligned_lanes<Arch>(src[3 + a] + base);
+        lanes_in.tnear = simd::load_unaligned_lanes<Arch>(src[6] + base);
+        lanes_in.tfar = simd::load_unaligned_lanes<Arch>(src[7] + base);
+        valid = valid_lanes<Arch>(lanes_in);
+      } else {
+        RayPacket<Arch> packet;
+        packet.gather(r, PacketIds<W>{idx, nullptr, base, n}(), n);
+        lanes_in = packet.lanes_();
+        valid = simd::load_mask_lanes<Arch>(packet.valid) & valid_lanes<Arch>(lanes_in);
+      }
+      if (bucket) key = uniform_axis_key<Arch>(lanes_in, valid);
+      if (key < 0) {
+        for (std::size_t j = 0; j < n; ++j) pending.rays[pending.count++] = static_cast<std::uint32_t>(base + j);
+        if (pending.count >= pending.max) pending.regroup(r, on_invalid);
+        continue;
+      }
+    } else if (pending.count) {
+      pending.regroup(r, on_invalid);
       continue;
+    } else {
+      break;
     }
     M any(false);
     bool wrote = false;
-    const Best<Arch> best = trace(lanes_in, valid, key, any, [&] { return fill_idx(), idx; }, n, wrote);
+    const PacketIds<W> ids{idx, given, base, n};
+    const Best<Arch> best = trace(lanes_in, valid, key, any, ids, n, wrote);
     if (wrote) continue;
     if constexpr (!AnyHit) {
-      if (n == W && store_packets) {
+      if (!given && n == W && store_packets) {
         simd::store_unaligned_lanes<Arch>(h.t + base, best.t);
         simd::store_unaligned_lanes<Arch>(h.u + base, best.U);
         simd::store_unaligned_lanes<Arch>(h.v + base, best.V);
@@ -206,10 +250,8 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
         continue;
       }
     }
-    fill_idx();
-    scatter<Method, AnyHit, Arch>(job, best, any, idx, n);
+    scatter<Method, AnyHit, Arch>(job, best, any, ids(), n);
   }
-  if (pending_count) flush();
 }
 
 // Model::soup: every packet against the primitives [first, last). (automatic's soup,

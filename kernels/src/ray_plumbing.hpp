@@ -204,10 +204,15 @@ struct Best {
   }
 };
 
-// flatten: GCC's inliner otherwise stops short of the kernel body, and a call per
-// primitive (lanes passed through memory) costs a third of the throughput. Not under the
-// sanitizers: there, with debug info, the flattened drivers take minutes each to compile,
-// and speed is not what those builds are for.
+// flatten, on the drivers: GCC's inliner otherwise stops short of the kernel body, and a
+// call per primitive (lanes passed through memory) costs a third of the throughput. But
+// a flattened driver holds a copy of everything at each place it is reached from, and
+// those copies took the polygon kernels' TU from 50 s to 210 s to compile. So a driver
+// reaches its per-packet work from one call site (run_ray_packets), and the models reach
+// a block's test through POLYHIT_OUT_OF_LINE (test_block_apart): flattened once, and
+// called once per block. Not under the
+// sanitizers: there, with debug info, the flattened drivers take minutes each to
+// compile, and speed is not what those builds are for.
 #if defined(__SANITIZE_ADDRESS__)
 #define POLYHIT_FLATTEN
 #elif defined(__has_feature)
@@ -217,6 +222,9 @@ struct Best {
 #endif
 #ifndef POLYHIT_FLATTEN
 #define POLYHIT_FLATTEN [[gnu::flatten]]
+#define POLYHIT_OUT_OF_LINE [[gnu::flatten, gnu::noinline]]
+#else
+#define POLYHIT_OUT_OF_LINE [[gnu::noinline]]
 #endif
 
 }  // namespace polyhit::detail

@@ -120,6 +120,10 @@ void scatter(const Job& job, const Best<Arch>& best, typename lanes<Arch>::M any
   }
 }
 
+// (internal linkage, as ray_plumbing.hpp's helpers: W alone does not name the ISA, and a
+// weak copy could win the link for another; tests/isa_symbols.cmake checks)
+namespace {
+
 // A packet's ray indices for the drivers that write ray by ray: the regrouped packet's
 // own, or, on the fast path, the W consecutive rays from `base` (filled only when asked).
 template <std::size_t W>
@@ -162,6 +166,8 @@ struct PendingRays {
     count = 0;
   }
 };
+
+}  // namespace
 
 // The rays of a job in packets of W, each handed to trace(lanes, valid, key, any, ids, n,
 // wrote): it returns the packet's Best (or sets `any`), or sets `wrote` once it wrote the

@@ -219,6 +219,8 @@ void scene_box_packets(const Job& job, Trace&& trace) {
 inline constexpr std::size_t ray_own_cost = 3;
 inline constexpr std::size_t packet_max_blocks = 16;
 
+// (internal linkage: no ISA in their names; tests/isa_symbols.cmake)
+namespace {
 // A block's box and its primitives, as the packets of run_block_packets see them.
 inline void block_box(const Blocks& S, std::size_t b, float (&lo)[3], float (&hi)[3]) {
   for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
@@ -230,6 +232,7 @@ void block_prims(const Blocks& S, std::size_t b, OnPrim&& on_prim) {
   for (std::size_t j = 0; j < static_cast<std::size_t>(block_lanes); ++j)
     if (pid[j] >= 0 && !on_prim(static_cast<std::size_t>(pid[j]))) return;
 }
+}  // namespace
 
 // The packet's lanes against the primitives of each block some lane reached (reached[b]),
 // broadcast: the closest hit per lane (or, with AnyHit, whether there is one, in `any`).

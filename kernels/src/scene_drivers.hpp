@@ -219,77 +219,28 @@ void scene_box_packets(const Job& job, Trace&& trace) {
 inline constexpr std::size_t ray_own_cost = 3;
 inline constexpr std::size_t packet_max_blocks = 16;
 
-// (internal linkage: no ISA in their names; tests/isa_symbols.cmake)
-namespace {
-// A block's box and its primitives, as the packets of run_block_packets see them.
-inline void block_box(const Blocks& S, std::size_t b, float (&lo)[3], float (&hi)[3]) {
-  for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
-}
-// on_prim(p) for each primitive of block b until it returns false (-1: padding)
-template <class OnPrim>
-void block_prims(const Blocks& S, std::size_t b, OnPrim&& on_prim) {
-  const std::int32_t* pid = S.prim.data() + b * block_lanes;
-  for (std::size_t j = 0; j < static_cast<std::size_t>(block_lanes); ++j)
-    if (pid[j] >= 0 && !on_prim(static_cast<std::size_t>(pid[j]))) return;
-}
-}  // namespace
-
-// The packet's lanes against the primitives of each block some lane reached (reached[b]),
-// broadcast: the closest hit per lane (or, with AnyHit, whether there is one, in `any`).
-template <class Method, bool Cull, bool AnyHit, class Arch>
-Best<Arch> broadcast_blocks(const Job& job, const PacketBoxes<Method, Arch>& boxes, const typename lanes<Arch>::M* reached,
-                            const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid, int key,
-                            typename lanes<Arch>::M& any) {
-  using M = typename lanes<Arch>::M;
-  const Blocks& S = *job.spatial;
-  const Prepared& P = *job.prims;
-  const std::size_t n = S.blocks.size();
-  Best<Arch> best;
-  const auto rd = Method::prepare(lanes_in, key);
-  SpillOnce<Method, Arch> spill{lanes_in};
-  M todo = valid;  // any hit: the lanes still without one
-  for (std::size_t b = 0; b < n; ++b) {
-    if constexpr (AnyHit) {
-      const M tried = reached[b] & todo;
-      if (simd::none(tried)) continue;
-      M left = tried;
-      block_prims(S, b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
-      todo = todo & !(tried & !left);
-      if (simd::none(todo)) break;
-    } else {
-      M in = reached[b];
-      if (simd::none(in)) continue;
-      if constexpr (PacketBoxes<Method, Arch>::depth) {
-        // the box again, with each lane's segment ending past its closest hit so far
-        if (simd::any(best.t < typename lanes<Arch>::F(simd::inf))) {
-          float lo[3], hi[3];
-          block_box(S, b, lo, hi);
-          in = boxes.reach(in, lo, hi, boxes.limit(best.t));
-          if (simd::none(in)) continue;
-        }
-      }
-      block_prims(S, b, [&](std::size_t p) {
-        closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
-        return true;
-      });
-    }
-  }
-  if constexpr (AnyHit) any = valid & !todo;
-  else finish_packet<Method, Arch>(P, spill, best);
-  return Best<Arch>(best);  // a copy, as trace_packet explains
-}
-
 template <class Method, bool Cull, bool AnyHit, class Arch>
 void run_block_packets(const Job& job) {
   using M = typename lanes<Arch>::M;
   using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
   const Blocks& S = *job.spatial;
+  const Prepared& P = *job.prims;
   const std::size_t n = S.blocks.size();
   const auto box_list = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job, i, tracer); };
   if (n > packet_max_blocks) return scene_box_packets<Method, Cull, AnyHit, Arch>(job, box_list);
   M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
+  const auto box_of = [&](std::size_t b, float (&lo)[3], float (&hi)[3]) {
+    for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
+  };
+  // the block's primitives, on_prim(p) for each until it returns false (-1: padding)
+  const auto prims_of = [&](std::size_t b, auto&& on_prim) {
+    const std::int32_t* pid = S.prim.data() + b * block_lanes;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(block_lanes); ++j)
+      if (pid[j] >= 0 && !on_prim(static_cast<std::size_t>(pid[j]))) return;
+  };
   run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any,
                                                 auto&& ids, std::size_t m, bool& wrote) {
+    Best<Arch> best;
     const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
     // the scene's box first, when it saves more than one box test
     if (job.scene_box && n > 1) {
@@ -306,18 +257,51 @@ void run_block_packets(const Job& job) {
     bool broadcast = true;
     for (std::size_t b = 0; b < n && broadcast; ++b) {
       float lo[3], hi[3];
-      block_box(S, b, lo, hi);
+      box_of(b, lo, hi);
       reached[b] = boxes.reach(valid, lo, hi);
       const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
       pairs += static_cast<std::size_t>(lanes_in_box);
       shared += lanes_in_box != 0;
       broadcast = shared * block_lanes <= pairs + own;
     }
-    if (broadcast) return broadcast_blocks<Method, Cull, AnyHit, Arch>(job, boxes, reached, lanes_in, valid, key, any);
-    // incoherent: ray by ray
-    trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, box_list);
-    wrote = true;
-    return Best<Arch>{};
+    if (!broadcast) {
+      // incoherent: ray by ray
+      trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, box_list);
+      wrote = true;
+      return Best<Arch>{};
+    }
+    const auto rd = Method::prepare(lanes_in, key);
+    SpillOnce<Method, Arch> spill{lanes_in};
+    M todo = valid;  // any hit: the lanes still without one
+    for (std::size_t b = 0; b < n; ++b) {
+      if constexpr (AnyHit) {
+        const M tried = reached[b] & todo;
+        if (simd::none(tried)) continue;
+        M left = tried;
+        prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
+        todo = todo & !(tried & !left);
+        if (simd::none(todo)) break;
+      } else {
+        M in = reached[b];
+        if (simd::none(in)) continue;
+        if constexpr (PacketBoxes<Method, Arch>::depth) {
+          // the box again, with each lane's segment ending past its closest hit so far
+          if (simd::any(best.t < typename lanes<Arch>::F(simd::inf))) {
+            float lo[3], hi[3];
+            box_of(b, lo, hi);
+            in = boxes.reach(in, lo, hi, boxes.limit(best.t));
+            if (simd::none(in)) continue;
+          }
+        }
+        prims_of(b, [&](std::size_t p) {
+          closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
+          return true;
+        });
+      }
+    }
+    if constexpr (AnyHit) any = valid & !todo;
+    else finish_packet<Method, Arch>(P, spill, best);
+    return Best<Arch>(best);  // a copy, as trace_packet explains
   });
 }
 

@@ -210,9 +210,8 @@ struct Best {
 // those copies took the polygon kernels' TU from 50 s to 210 s to compile. So a driver
 // reaches its per-packet work from one call site (run_ray_packets), and the models reach
 // a block's test through POLYHIT_OUT_OF_LINE (test_block_apart): flattened once, and
-// called once per block. Not under the
-// sanitizers: there, with debug info, the flattened drivers take minutes each to
-// compile, and speed is not what those builds are for.
+// called once per block. Not under the sanitizers: there, with debug info, the flattened
+// drivers take minutes each to compile, and speed is not what those builds are for.
 #if defined(__SANITIZE_ADDRESS__)
 #define POLYHIT_FLATTEN
 #elif defined(__has_feature)

@@ -71,7 +71,7 @@ typename lanes<Arch>::M exact_closer(typename lanes<Arch>::M hit, const simd::Ca
   using M = typename lanes<Arch>::M;
   // best.t = inf, best.U = 0 where there is no hit yet
   const M sure = hit & (c.t + c.U < best.t - best.U);
-  const M unsure = hit & !sure & !(c.t - c.U > best.t + best.U);
+  const M unsure = simd::and_not(hit, sure | (c.t - c.U > best.t + best.U));
   if (simd::none(unsure)) [[likely]] return sure;
   return exact_closer_lanes<Method, Arch>(unsure, sure, c.t, c.U, pid, best.spill(), P, ray_of);
 }
@@ -100,13 +100,15 @@ template <class Method, class Arch>
   auto s = best.spill();
   constexpr std::size_t W = lanes<Arch>::width;
   if constexpr (requires { &Method::template refine_lanes<Arch>; }) {
-    // the method refines the packet's hits at once (fan stays as the test set it)
-    const float* heads[W];
+    // the method refines the packet's hits at once
+    simd::PrimRecord record[W];
+    const simd::PrimRecord* prims[W];
     for (std::size_t j = 0; j < W; ++j) {
-      heads[j] = s.prim[j] < 0 ? nullptr : P.record(std::size_t(s.prim[j])).head;
+      prims[j] = nullptr;
       if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+      else record[j] = P.record(std::size_t(s.prim[j])), prims[j] = &record[j];
     }
-    Method::template refine_lanes<Arch>(W, ray.ray, heads, s.t, s.U, s.V);
+    Method::template refine_lanes<Arch>(W, ray.ray, prims, s.t, s.U, s.V, s.fan);
   } else {
     for (std::size_t j = 0; j < W; ++j) {
       if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;

@@ -87,7 +87,7 @@ Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, 
   if constexpr (AnyHit) {
     M todo = valid;
     for (std::size_t p = first; p < last && simd::any(todo); ++p) todo = unhit_step<Method, Cull, Arch>(P, p, rd, todo);
-    any = valid & !todo;
+    any = simd::and_not(valid, todo);
   } else {
     SpillOnce<Method, Arch> spill{lanes_in};
     // a packet whose lanes are all invalid, or all outside automatic's soup box, skips the loop

@@ -44,13 +44,13 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
   const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]), zero(0.f);
   // the same first-of-ties rule as ray_axis_key
   const auto x = (ax > ay) & (ax > az);
-  const auto y = (!(ax > ay)) & (ay > az);
-  const auto z = (!x) & (!y);
+  const auto y = simd::and_not(ay > az, ax > ay);
+  const auto z = simd::mask_not(x | y);
   for (int k = 0; k < 3; ++k) {
     const auto on = k == 0 ? x : (k == 1 ? y : z);
-    if (!simd::all(on | !valid)) continue;
+    if (!simd::all(on | simd::mask_not(valid))) continue;
     const auto neg = r.d[k] < zero;
-    if (simd::all(neg | !valid)) return 2 * k + 1;
+    if (simd::all(neg | simd::mask_not(valid))) return 2 * k + 1;
     if (simd::none(neg & valid)) return 2 * k;
     return -1;
   }

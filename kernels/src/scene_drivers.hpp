@@ -279,7 +279,7 @@ void run_block_packets(const Job& job) {
         if (simd::none(tried)) continue;
         M left = tried;
         prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
-        todo = todo & !(tried & !left);
+        todo = simd::and_not(todo, simd::and_not(tried, left));
         if (simd::none(todo)) break;
       } else {
         M in = reached[b];
@@ -299,7 +299,7 @@ void run_block_packets(const Job& job) {
         });
       }
     }
-    if constexpr (AnyHit) any = valid & !todo;
+    if constexpr (AnyHit) any = simd::and_not(valid, todo);
     else finish_packet<Method, Arch>(P, spill, best);
     return Best<Arch>(best);  // a copy, as trace_packet explains
   });

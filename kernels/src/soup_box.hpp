@@ -31,7 +31,7 @@ struct PacketBoxes {
 
   // `extent`: the scene's largest |coordinate|.
   PacketBoxes(const simd::RayLanes<Arch>& r, float extent) {
-    using simd::abs, simd::select;
+    using simd::abs, simd::select, simd::mask_not;
     const F zero(0.f), inf(simd::inf);
     // (selects, not xsimd::max: GCC 12 warns on its AVX-512 intrinsic's undefined operand)
     const auto max3 = [](F a, F b, F c) {
@@ -46,7 +46,7 @@ struct PacketBoxes {
     for (int a = 0; a < 3; ++a) {
       o[a] = r.o[a];
       flat[a] = r.d[a] == zero;
-      slab[a] = !(flat[a] | (abs(r.d[a]) < F(0x1p-100f)));
+      slab[a] = mask_not(flat[a] | (abs(r.d[a]) < F(0x1p-100f)));
       inv[a] = F(1.f) / select(slab[a], r.d[a], F(1.f));
       inv_d = select(slab[a] & (abs(inv[a]) < inv_d), abs(inv[a]), inv_d);
     }
@@ -75,7 +75,7 @@ struct PacketBoxes {
     M in = valid;
     for (int a = 0; a < 3; ++a) {
       const F lo = F(lo_[a]) - pad, hi = F(hi_[a]) + pad;
-      in = in & !(flat[a] & !((lo <= o[a]) & (o[a] <= hi)));
+      in = simd::and_not(in, simd::and_not(flat[a], (lo <= o[a]) & (o[a] <= hi)));
       const auto [enter, leave] = simd::widened_slab<Arch>((lo - o[a]) * inv[a], (hi - o[a]) * inv[a]);
       tmin = select(slab[a] & (enter > tmin), enter, tmin);
       tmax = select(slab[a] & (leave < tmax), leave, tmax);

@@ -39,7 +39,7 @@
 // only where 2^-17 m^2 <= 2^100, so no product overflows. The depth test is
 // simd/exact_depth.hpp's, with T~ = n.(c - o)~ within 4.01u |n|_1 M0 <= 2^-21 |n|_1 M0
 // (M0 = |o|_inf + max |v| bounds |c - o|, c being a mean of the vertices) and den~ = n.d
-// within 3u |n|_1 a <= 2^-22 |n|_1 a, plus 2^-140 each. Before the edges, a lane whose line
+// within 3u |n|_1 a <= 2^-22 |n|_1 a, plus 2^-140 each. Before the depth, a lane whose line
 // certainly passes outside a ball about c holding every vertex is a miss.
 #pragma once
 
@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "polyhit/polygon/exact_lane.hpp"
+#include "polyhit/polygon/exact_refine.hpp"
 #include "polyhit/polygon/geometry.hpp"
 #include "polyhit/simd/exact_depth.hpp"
 #include "polyhit/simd/lanes.hpp"
@@ -121,8 +122,20 @@ struct ExactRule {
     const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
     hit.t = F(simd::inf), hit.U = hit.V = F(0.f), hit.den = F(1.f), hit.fan = I(0);
 
+    // First, a line farther from c than the ball's radius misses the polygon (under the
+    // tie rule too), whatever its depth: a packet whose lines all pass outside ends here,
+    // before the depth's division. w = (c - o) x d has |w~ - w| <= 14u |c - o| |d|, so |w~|^2 is
+    // within 2^-19 |c - o|^2 |d|^2 of the exact |w|^2 = dist^2 |d|^2; the stored r^2 has
+    // 2^-16 to spare for the rest of the roundings. Infinite or NaN terms never cull.
+    const simd::V3<F> oc = simd::fields3(prim, cx) - r.o;
+    const simd::V3<F> w = simd::cross(oc, r.d);
+    const F q = simd::dot(w, w);
+    const F oo = simd::dot(oc, oc);
+    const M near = simd::and_not(valid, q - oo * rd.d2 * F(0x1p-18f) > prim(ball) * rd.d2 + F(0x1p-100f));
+    if (simd::none(near)) return near;
+
     // depth at the soup's plane
-    const simd::V3<F> n = simd::fields3(prim, nx), oc = simd::fields3(prim, cx) - r.o;
+    const simd::V3<F> n = simd::fields3(prim, nx);
     const F T = simd::dot(n, oc);
     const F den = simd::dot(n, r.d);
     F m = rd.o_max + prim(radius);
@@ -130,20 +143,10 @@ struct ExactRule {
                                                              prim(n1) * rd.dk * F(0x1p-22f) + F(0x1p-140f), r);
     M facing = z.sure;
     if constexpr (Cull) facing = facing & (den < F(0.f));
-    const M culled = Cull ? (z.sure & !(den < F(0.f))) : M(false);
-    M unsure = valid & !culled & !(z.sure & (z.inside | z.outside));
-    M live = valid & facing & z.inside;
+    const M culled = Cull ? simd::and_not(z.sure, den < F(0.f)) : M(false);
+    M unsure = simd::and_not(simd::and_not(near, culled), z.sure & (z.inside | z.outside));
+    const M live = near & facing & z.inside;
     M accept(false);
-    if (simd::any(live)) {
-      // A line farther from c than the ball's radius misses the polygon (under the tie rule
-      // too). w = (c - o) x d has |w~ - w| <= 14u |c - o| |d|, so |w~|^2 is within
-      // 2^-19 |c - o|^2 |d|^2 of the exact |w|^2 = dist^2 |d|^2; the stored r^2 has 2^-16
-      // to spare for the rest of the roundings. Infinite or NaN terms never cull.
-      const simd::V3<F> w = simd::cross(oc, r.d);
-      const F q = simd::dot(w, w);
-      const F oo = simd::dot(oc, oc);
-      live = live & !(q - oo * rd.d2 * F(0x1p-18f) > prim(ball) * rd.d2 + F(0x1p-100f));
-    }
 
     if (simd::any(live)) {
       // the winding number about the line, and the smallest |Y| and straddling |D| it read
@@ -158,20 +161,21 @@ struct ExactRule {
       project(0, X1, Y1);
       F min_y = simd::abs(Y1), min_d(simd::inf);
       F winding(0.f);
-      M odd(false);
+      M odd(false), up1 = Y1 > zero;
       for (int i = 0; i < prim.max_count(); ++i) {
         F X2, Y2;
         project(i + 1, X2, Y2);
         const M lv = prim.live(i);
         min_y = simd::select(lv, min(min_y, simd::abs(Y2)), min_y);
         const M up = Y2 > zero;
-        const M straddles = lv & simd::mask_xor(Y1 > zero, up);
+        const M straddles = lv & simd::mask_xor(up1, up);
         const F D = X1 * Y2 - Y1 * X2;
         min_d = simd::select(straddles, min(min_d, simd::abs(D)), min_d);
-        const M crosses = straddles & ((up & (D > zero)) | ((!up) & (D < zero)));
+        // upward with D > 0 or downward with D < 0; D = 0 (or NaN) leaves the lane uncertified
+        const M crosses = simd::and_not(straddles, simd::mask_xor(up, D > zero));
         if constexpr (EvenOdd) odd = simd::mask_xor(odd, crosses);
         else winding = winding + simd::select(crosses, simd::select(up, F(1.f), F(-1.f)), zero);
-        X1 = X2, Y1 = Y2;
+        X1 = X2, Y1 = Y2, up1 = up;
       }
       const auto certified = [&] {
         const F ma = m * rd.dk + F(0x1p-119f);
@@ -179,7 +183,7 @@ struct ExactRule {
         return (min_y > ma * F(0x1p-21f)) & (min_d > bound_d) & (bound_d <= F(0x1p100f));  // false for inf
       };
       M sure = certified();
-      if (simd::any(live & !sure)) {
+      if (simd::any(simd::and_not(live, sure))) {
         // the largest |A~| itself, which may be far below |o|_inf + max |v|
         m = zero;
         for (int i = 0; i < prim.max_count(); ++i) {
@@ -188,7 +192,7 @@ struct ExactRule {
         }
         sure = certified();
       }
-      unsure = unsure | (live & !sure);
+      unsure = unsure | simd::and_not(live, sure);
       accept = live & sure & (EvenOdd ? odd : (winding != zero));
       hit.t = z.t;
       hit.U = z.err;
@@ -239,6 +243,12 @@ struct ExactRule {
   static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b);
   static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
                      std::uint32_t& fan);
+  // A packet's final hits at once (lanes with a null record have none): polygon/exact_refine.hpp.
+  template <class Arch>
+  static void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRecord* const* prims, float* t,
+                           float* u, float* v, std::int32_t* fan) {
+    polygon::refine_lanes<ExactRule, Arch>(n, rays, prims, t, u, v, fan);
+  }
 };
 
 // The registry's method (nonzero); the drivers run ExactRule<true> for Fill::even_odd.

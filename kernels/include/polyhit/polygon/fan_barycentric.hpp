@@ -66,7 +66,7 @@ struct FanBarycentric : simd::PlainRay {
       // the sum is 1 in real arithmetic; >= 0.5 rejects a far hit point that absorbed the
       // vertices (every area rounds to 0), <= 2 rejects inf/NaN (see triangle/barycentric.hpp)
       const F sum = l1 + l2 + l3;
-      const M here = prim.live(f + 2) & !found & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) & (sum >= F(0.5f)) &
+      const M here = simd::and_not(prim.live(f + 2), found) & (l1 >= zero) & (l2 >= zero) & (l3 >= zero) & (sum >= F(0.5f)) &
                      (sum <= F(2.f));
       hit.U = simd::select(here, l2, hit.U);
       hit.V = simd::select(here, l3, hit.V);

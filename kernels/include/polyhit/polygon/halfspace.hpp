@@ -70,12 +70,12 @@ struct Halfspace : simd::PlainRay {
     for (int e = 0; e < prim.max_count(); ++e) {
       const M live = prim.live(e);
       const F E = prim.slot(e, ex) * (py - prim.slot(e, vy)) - prim.slot(e, ey) * (px - prim.slot(e, vx));
-      inside = inside & ((E >= zero) | !live);
+      inside = inside & ((E >= zero) | simd::mask_not(live));
       if (simd::none(inside)) return inside;  // convex: one edge with P outside settles it
       const F d_next = prim.slot(e + 1, dx) * qy - prim.slot(e + 1, dy) * qx;  // D_{e+1}
       if (e >= 1) {
         // fan triangle e-1 exists while e+1 < n; P is in it when D_{e+1} < 0, or when it is the last
-        const M here = prim.live(e + 1) & !found & ((d_next < zero) | !prim.live(e + 2));
+        const M here = simd::and_not(prim.live(e + 1), found) & ((d_next < zero) | simd::mask_not(prim.live(e + 2)));
         hit.U = simd::select(here, simd::negate(d_next), hit.U);
         hit.V = simd::select(here, d_prev, hit.V);
         hit.den = simd::select(here, E + d_prev - d_next, hit.den);

@@ -89,6 +89,18 @@ inline xsimd::batch_bool<float, A> mask_xor(xsimd::batch_bool<float, A> a, xsimd
   else return a ^ b;
 }
 
+// a & !b, and !m. Not operator!: xsimd 8.1 computes it as m == false, which on AVX and
+// AVX2 is two SSE compares of the halves (four instructions and a lane crossing); ~ is
+// one xor (or a k-mask not), and a & ~b one andnot.
+[[maybe_unused]] inline bool and_not(bool a, bool b) { return a && !b; }
+[[maybe_unused]] inline bool mask_not(bool m) { return !m; }
+template <class A>
+inline xsimd::batch_bool<float, A> and_not(xsimd::batch_bool<float, A> a, xsimd::batch_bool<float, A> b) {
+  return a & ~b;
+}
+template <class A>
+inline xsimd::batch_bool<float, A> mask_not(xsimd::batch_bool<float, A> m) { return ~m; }
+
 // a > b ? a : b and a < b ? a : b, as one instruction: (v)maxps and (v)minps return their
 // second operand unless the first is greater (smaller), NaN and equal zeros included, so
 // every ISA and the scalar path give the same bits. GCC 12 does not fuse the select.

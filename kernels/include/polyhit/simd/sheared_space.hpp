@@ -36,8 +36,8 @@ struct ShearedSpace {
     const F ax = abs(ray.d[0]), ay = abs(ray.d[1]), az = abs(ray.d[2]), zero(0.f);
     // kz: the dominant axis, ties to the later one (ray_axis_key)
     const M z0 = (ax > ay) & (ax > az);
-    const M z1 = (ay > az) & !(ax > ay);
-    const M z2 = !(z0 | z1);
+    const M z1 = and_not(ay > az, ax > ay);
+    const M z2 = mask_not(z0 | z1);
     const F dz = select(z0, ray.d[0], select(z1, ray.d[1], ray.d[2]));
     const M neg = dz < zero;
     const M no(false);
@@ -68,7 +68,7 @@ struct ShearedSpace {
       return s;
     }
     // (kx, ky) is (kz + 1, kz + 2) mod 3, swapped where d[kz] < 0
-    const M pos = !neg;
+    const M pos = mask_not(neg);
     s.z_is0 = z0, s.z_is1 = z1;
     s.x_is0 = (z2 & pos) | (z1 & neg);
     s.x_is1 = (z0 & pos) | (z2 & neg);

@@ -172,7 +172,7 @@ struct Exact {
       edges_hit = least > b;
       edges_miss = least < simd::negate(b);
       if constexpr (!Cull) edges_miss = edges_miss & (abs_den > den_bound);
-      unsure = valid & !edges_hit & !edges_miss;
+      unsure = simd::and_not(valid, edges_hit | edges_miss);
     };
     const auto tighten = [&] { m = max(simd::abs(a0[0]), max(simd::abs(a0[1]), simd::abs(a0[2]))); };
     classify();
@@ -190,7 +190,7 @@ struct Exact {
       const F T = simd::dot(n, a0);
       const auto depth = [&] { return simd::exact_depth<Arch>(T, den, m * prim(t_err) + F(0x1p-140f), den_bound, r); };
       simd::ExactDepth<Arch> z = depth();
-      const auto undecided = [&] { return accept & !(z.sure & (z.inside | z.outside)); };
+      const auto undecided = [&] { return simd::and_not(accept, z.sure & (z.inside | z.outside)); };
       if (!tight && simd::any(undecided())) [[unlikely]] tighten(), z = depth();
       unsure = unsure | undecided();
       accept = accept & z.sure & z.inside;
@@ -230,11 +230,11 @@ struct Exact {
   static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b);
   static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
                      std::uint32_t& fan);
-  // A packet's final hits at once (lanes with a null head have none; fan stays 0).
+  // A packet's final hits at once (lanes with a null record have none; fan stays 0).
   template <class Arch>
-  static void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const* heads, float* t, float* u,
-                           float* v) {
-    triangle::refine_lanes<Arch>(n, rays, heads, t, u, v);
+  static void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRecord* const* prims, float* t,
+                           float* u, float* v, std::int32_t* /*fan*/) {
+    triangle::refine_lanes<Arch>(n, rays, prims, t, u, v);
   }
 };
 

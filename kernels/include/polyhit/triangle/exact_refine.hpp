@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/prim_record.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
 
 namespace polyhit::triangle {
@@ -62,12 +63,13 @@ std::uint32_t certain_lanes(xsimd::batch<double, Arch> x, xsimd::batch<double, A
 }
 }  // namespace
 
-// Lanes i < n with heads[i] non-null: the triangle heads[i][0..8] hit by rays[i].
+// Lanes i < n with prims[i] non-null: the triangle prims[i]->head[0..8] hit by rays[i].
 template <class Arch>
-void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const* heads, float* t, float* u, float* v) {
+void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRecord* const* prims, float* t, float* u,
+                  float* v) {
   if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
     for (std::size_t i = 0; i < n; ++i)
-      if (heads[i]) exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
+      if (prims[i]) exact_lane::refine(rays[i], prims[i]->head, t[i], u[i], v[i]);
   } else {
     using D = xsimd::batch<double, Arch>;
     constexpr std::size_t L = D::size;
@@ -87,16 +89,16 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
       // lane j of batch q: o (0..2), d (3..5), v0, v1, v2 (6..14); zeros where there is no hit
       alignas(64) double in_all[batches][15][L];
       bool some[batches] = {};
-      for (std::size_t i = c; i < n && i < c + chunk; ++i) some[(i - c) / L] |= heads[i] != nullptr;
+      for (std::size_t i = c; i < n && i < c + chunk; ++i) some[(i - c) / L] |= prims[i] != nullptr;
       for (std::size_t i = c; i < c + batches * L; ++i) {
         const std::size_t q = (i - c) / L, j = (i - c) % L;
         if (!some[q]) continue;
-        if (i >= n || !heads[i]) {
+        if (i >= n || !prims[i]) {
           for (int f = 0; f < 15; ++f) in_all[q][f][j] = 0.0;
           continue;
         }
         for (int k = 0; k < 3; ++k) in_all[q][k][j] = rays[i].o[k], in_all[q][3 + k][j] = rays[i].d[k];
-        for (int f = 0; f < 9; ++f) in_all[q][6 + f][j] = heads[i][f];
+        for (int f = 0; f < 9; ++f) in_all[q][6 + f][j] = prims[i]->head[f];
       }
       for (std::size_t b = c; b < n && b < c + chunk; b += L) {
         if (!some[(b - c) / L]) continue;  // no hit in these lanes
@@ -129,7 +131,7 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
         quotient(T, T_err, qt, et), quotient(s2, s2_err, qu, eu), quotient(s0, s0_err, qv, ev);
         for (std::size_t j = 0; j < L && b + j < n; ++j) {
           const std::size_t i = b + j;
-          if (!heads[i]) continue;
+          if (!prims[i]) continue;
           if (sure >> j & 1u) {
             t[i] = static_cast<float>(qt[j]), u[i] = static_cast<float>(qu[j]), v[i] = static_cast<float>(qv[j]);
             continue;
@@ -137,7 +139,7 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const float* const
           if ((ok_bits >> j & 1u) && round_certified(qt[j], et[j], t[i]) && round_certified(qu[j], eu[j], u[i]) &&
               round_certified(qv[j], ev[j], v[i]))
             continue;
-          exact_lane::refine(rays[i], heads[i], t[i], u[i], v[i]);
+          exact_lane::refine(rays[i], prims[i]->head, t[i], u[i], v[i]);
         }
       }
     }

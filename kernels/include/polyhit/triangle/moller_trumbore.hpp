@@ -148,7 +148,7 @@ struct MollerTrumbore {
     }
     crosses = crosses & (enter <= leave);
     const F held = simd::select(t < enter, enter, simd::select(t > leave, leave, t));
-    const M keep = crosses | !band;
+    const M keep = crosses | simd::mask_not(band);
     return {simd::select(crosses, held, t), keep};
   }
 };

@@ -1,0 +1,191 @@
+// polyhit/polygon/exact_refine.hpp: exact_lane::refine's double level for a packet of
+// final polygon hits at once, in SIMD doubles (xsimd::batch<double, Arch>). The formulas
+// and bounds are refine's (kernels/src/exact_polygon.cpp: Plane, PlaneBounds, FanSigns),
+// in its order of operations, and the walk over the fan is its walk; a lane whose walk
+// meets a sign the bounds leave open, or whose t, u or v they do not certify, goes to
+// exact_lane::refine itself (GMP where it must). Every lane ends with the correctly
+// rounded t, u, v and the first fan triangle the perturbed line crosses, which are unique:
+// the same bits on every ISA.
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#include "polyhit/polygon/exact_lane.hpp"
+#include "polyhit/simd/lanes.hpp"
+#include "polyhit/simd/prim_record.hpp"
+#include "polyhit/triangle/exact_refine.hpp"
+
+// (GCC leaves these lambdas out of line in a function this long; each runs per lane group)
+#define POLYHIT_REFINE_INLINE __attribute__((always_inline))
+
+namespace polyhit::polygon {
+
+// Lanes i < n with prims[i] non-null: the polygon prims[i] hit by rays[i], with the head
+// and slot layout of Rule (ExactRule), whose refine is the scalar fallback.
+template <class Rule, class Arch>
+void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRecord* const* prims, float* t,
+                  float* u, float* v, std::int32_t* fan) {
+  const auto scalar = [&](std::size_t i) {
+    std::uint32_t f = 0;
+    Rule::refine(rays[i], *prims[i], t[i], u[i], v[i], f);
+    fan[i] = static_cast<std::int32_t>(f);
+  };
+  if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (prims[i]) scalar(i);
+  } else {
+    using D = xsimd::batch<double, Arch>;
+    using DM = typename D::batch_bool_type;
+    constexpr std::size_t L = D::size;
+    constexpr double eps = 0x1p-53;
+    const D zero(0.0);
+    for (std::size_t b = 0; b < n; b += L) {
+      std::uint32_t hit_bits = 0;
+      for (std::size_t j = 0; j < L && b + j < n; ++j) hit_bits |= (prims[b + j] ? 1u : 0u) << j;
+      // a sparse group (miss-heavy rays) costs less lane by lane, with the same answers
+      if (std::popcount(hit_bits) * 2 <= int(L)) {
+        for (std::uint32_t bits = hit_bits; bits; bits &= bits - 1) scalar(b + std::size_t(std::countr_zero(bits)));
+        continue;
+      }
+      // lane j: prims[b + j]'s head, slots and vertex count, its ray's o and d, and the
+      // ray's axes (k the first of largest |d_k|, then k+1, k+2); a lane without a hit
+      // reads zeros and is never taken
+      const float blank[16] = {};
+      static_assert(Rule::head_count <= 16 && Rule::slot_count <= 16);
+      const float *head[L], *slots[L], *o[L], *d[L];
+      int count[L], axis[L][3];
+      int most = 0;
+      for (std::size_t j = 0; j < L; ++j) {
+        const simd::PrimRecord* p = hit_bits >> j & 1u ? prims[b + j] : nullptr;
+        head[j] = p ? p->head : blank, slots[j] = p ? p->slots : blank, count[j] = p ? p->count : 1;
+        o[j] = p ? rays[b + j].o : blank, d[j] = p ? rays[b + j].d : blank;
+        most = std::max(most, count[j]);
+        int k = 0;
+        for (int c = 1; c < 3; ++c)
+          if (std::fabs(d[j][c]) > std::fabs(d[j][k])) k = c;
+        axis[j][0] = k, axis[j][1] = (k + 1) % 3, axis[j][2] = (k + 2) % 3;
+      }
+      // lane j of the result: p[j][at] (or p[j][at[j]]) as a double
+      const auto load = [](const float* const(&p)[L], int at) POLYHIT_REFINE_INLINE {
+        alignas(64) double x[L];
+        for (std::size_t j = 0; j < L; ++j) x[j] = double(p[j][at]);
+        return D::load_aligned(x);
+      };
+      const auto load_at = [](const float* const(&p)[L], const int (&at)[L]) POLYHIT_REFINE_INLINE {
+        alignas(64) double x[L];
+        for (std::size_t j = 0; j < L; ++j) x[j] = double(p[j][at[j]]);
+        return D::load_aligned(x);
+      };
+
+      // t: Plane<double> and PlaneBounds, then certified_quotient
+      D T = zero, den = zero, T_err = zero, den_err = zero;
+      for (int k = 0; k < 3; ++k) {
+        const D nk = load(head, Rule::nx + k), ck = load(head, Rule::cx + k), ok = load(o, k), dk = load(d, k);
+        T = T + nk * (ck - ok), den = den + nk * dk;
+        T_err = T_err + xsimd::abs(nk) * xsimd::abs(ck - ok), den_err = den_err + xsimd::abs(nk * dk);
+      }
+      T_err = T_err * D(5 * eps), den_err = den_err * D(3 * eps);
+      alignas(64) double qt[L], et[L];
+      std::uint32_t sure = hit_bits;
+      const auto quotient = [&](D num, D num_err, D divisor, D divisor_err, double(&q)[L],
+                                double(&err)[L]) POLYHIT_REFINE_INLINE {
+        const D inv = D(1.0) / divisor, ainv = xsimd::abs(inv), rel = divisor_err * ainv;
+        const DM ok = D(2.0) * divisor_err < xsimd::abs(divisor);
+        const D x = num * inv;
+        const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
+        x.store_aligned(q), e.store_aligned(err);
+        return simd::lane_bits64<Arch>(ok) & triangle::certain_lanes<Arch>(x, e);
+      };
+      sure &= quotient(T, T_err, den, den_err, qt, et);
+
+      // FanSigns: each vertex projected along d, X = A_{k+1} d_k - A_k d_{k+1}, Y likewise,
+      // with bounds ex, ey; D(a, b) = X_a Y_b - Y_a X_b and its bound
+      int ak[L], ax[L], ay[L];
+      for (std::size_t j = 0; j < L; ++j) ak[j] = axis[j][0], ax[j] = axis[j][1], ay[j] = axis[j][2];
+      const D dk = load_at(d, ak), dx = load_at(d, ax), dy = load_at(d, ay);
+      const D o_k = load_at(o, ak), o_x = load_at(o, ax), o_y = load_at(o, ay);
+      struct Point {
+        D x, y, ex, ey;
+      };
+      const auto project = [&](int i) POLYHIT_REFINE_INLINE {
+        int at[L];
+        for (std::size_t j = 0; j < L; ++j) at[j] = std::min(i, count[j] - 1) * Rule::slot_count;
+        int ck[L], cx[L], cy[L];
+        for (std::size_t j = 0; j < L; ++j) ck[j] = at[j] + ak[j], cx[j] = at[j] + ax[j], cy[j] = at[j] + ay[j];
+        const D a0 = load_at(slots, ck) - o_k, a1 = load_at(slots, cx) - o_x, a2 = load_at(slots, cy) - o_y;
+        return Point{a1 * dk - a0 * dx, a2 * dk - a0 * dy, D(4 * eps) * (xsimd::abs(a1 * dk) + xsimd::abs(a0 * dx)),
+                     D(4 * eps) * (xsimd::abs(a2 * dk) + xsimd::abs(a0 * dy))};
+      };
+      struct Det {
+        D value, err;
+      };
+      const auto det = [&](const Point& p, const Point& q) POLYHIT_REFINE_INLINE {
+        using xsimd::abs;
+        const D err = (abs(p.x) + p.ex) * q.ey + abs(q.y) * p.ex + (abs(p.y) + p.ey) * q.ex + abs(q.x) * p.ey +
+                      D(3 * eps) * (abs(p.x * q.y) + abs(p.y * q.x));
+        return Det{p.x * q.y - p.y * q.x, err * D(1 + 8 * eps)};
+      };
+      const auto positive = [](const Det& d) { return d.value > d.err; };
+      const auto negative = [](const Det& d) { return d.value < -d.err; };
+
+      // the walk (FanSigns::for_each_crossed): fan triangle f = (v0, v[f+1], v[f+2]), the
+      // first whose three D certainly have one sign; a triangle outside the wedge of its
+      // two diagonals, or with two certain signs that differ, is certainly missed; any
+      // other sends the lane to the scalar refine
+      const Point p0 = project(0);
+      Point prev = project(1);
+      Det d01 = det(p0, prev);
+      std::uint32_t open = hit_bits, found = 0;
+      alignas(64) double qu[L], eu[L], qv[L], ev[L];
+      for (int f = 0; f + 2 < most && open; ++f) {
+        const Point next_point = project(f + 2);
+        const Det next = det(p0, next_point), edge = det(prev, next_point);
+        const Det c{zero - next.value, next.err};
+        const DM pos1 = positive(d01), neg1 = negative(d01), pos2 = positive(edge), neg2 = negative(edge),
+                 pos3 = positive(c), neg3 = negative(c);
+        const DM crossed = (pos1 & pos2 & pos3) | (neg1 & neg2 & neg3);
+        const DM missed = (pos1 & neg3) | (neg1 & pos3) | ((pos1 | pos2 | pos3) & (neg1 | neg2 | neg3));
+        std::uint32_t live = 0;
+        for (std::size_t j = 0; j < L; ++j) live |= (f + 2 < count[j] ? 1u : 0u) << j;
+        live &= open;
+        const std::uint32_t here = live & simd::lane_bits64<Arch>(crossed);
+        const std::uint32_t stuck = live & ~here & ~simd::lane_bits64<Arch>(missed);
+        if (here) {
+          // FanSigns::barycentrics: u = D(f+2, 0) / S, v = D(0, f+1) / S, S the three D's sum
+          const D S = d01.value + edge.value + c.value;
+          const D S_err = d01.err + edge.err + c.err +
+                          D(2 * eps) * (xsimd::abs(d01.value) + xsimd::abs(edge.value) + xsimd::abs(c.value));
+          alignas(64) double fu[L], fue[L], fv[L], fve[L];
+          const std::uint32_t good =
+              quotient(c.value, c.err, S, S_err, fu, fue) & quotient(d01.value, d01.err, S, S_err, fv, fve);
+          for (std::uint32_t bits = here; bits; bits &= bits - 1) {
+            const int j = std::countr_zero(bits);
+            qu[j] = fu[j], eu[j] = fue[j], qv[j] = fv[j], ev[j] = fve[j];
+            fan[b + j] = f;
+          }
+          found |= here & good;
+        }
+        open &= ~(here | stuck);
+        prev = next_point, d01 = next;
+      }
+      sure &= found;
+      for (std::uint32_t bits = hit_bits; bits; bits &= bits - 1) {
+        const std::size_t j = std::size_t(std::countr_zero(bits)), i = b + j;
+        if (sure >> j & 1u) {
+          t[i] = static_cast<float>(qt[j]), u[i] = static_cast<float>(qu[j]), v[i] = static_cast<float>(qv[j]);
+        } else {
+          scalar(i);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace polyhit::polygon
+
+#undef POLYHIT_REFINE_INLINE

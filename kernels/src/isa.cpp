@@ -59,9 +59,10 @@ bool is_compiled(Isa isa) {
 
 namespace {
 // The best supported ISA: compiled in and run by this CPU.
+// the widest ISA this build and CPU both have (all_isas is narrowest first)
 Isa usable_best() {
-  for (Isa isa : {Isa::avx512, Isa::avx2, Isa::sse4_2})
-    if (is_supported(isa)) return isa;
+  for (auto isa = all_isas.rbegin(); isa != all_isas.rend(); ++isa)
+    if (is_supported(*isa)) return *isa;
   return Isa::scalar;
 }
 

@@ -71,12 +71,12 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         axis[j][0] = k, axis[j][1] = (k + 1) % 3, axis[j][2] = (k + 2) % 3;
       }
       // lane j of the result: p[j][at] (or p[j][at[j]]) as a double
-      const auto load = [](const float* const(&p)[L], int at) POLYHIT_REFINE_INLINE {
+      const auto load = [&](const float* const(&p)[L], int at) POLYHIT_REFINE_INLINE {
         alignas(64) double x[L];
         for (std::size_t j = 0; j < L; ++j) x[j] = double(p[j][at]);
         return D::load_aligned(x);
       };
-      const auto load_at = [](const float* const(&p)[L], const int (&at)[L]) POLYHIT_REFINE_INLINE {
+      const auto load_at = [&](const float* const(&p)[L], const int (&at)[L]) POLYHIT_REFINE_INLINE {
         alignas(64) double x[L];
         for (std::size_t j = 0; j < L; ++j) x[j] = double(p[j][at[j]]);
         return D::load_aligned(x);

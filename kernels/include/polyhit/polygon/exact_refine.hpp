@@ -58,7 +58,7 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
       const float blank[16] = {};
       static_assert(Rule::head_count <= 16 && Rule::slot_count <= 16);
       const float *head[L], *slots[L], *o[L], *d[L];
-      int count[L], axis[L][3];
+      int count[L], ak[L], ax[L], ay[L];
       int most = 0;
       for (std::size_t j = 0; j < L; ++j) {
         const simd::PrimRecord* p = hit_bits >> j & 1u ? prims[b + j] : nullptr;
@@ -68,7 +68,7 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         int k = 0;
         for (int c = 1; c < 3; ++c)
           if (std::fabs(d[j][c]) > std::fabs(d[j][k])) k = c;
-        axis[j][0] = k, axis[j][1] = (k + 1) % 3, axis[j][2] = (k + 2) % 3;
+        ak[j] = k, ax[j] = (k + 1) % 3, ay[j] = (k + 2) % 3;
       }
       // lane j of the result: p[j][at] (or p[j][at[j]]) as a double
       const auto load = [&](const float* const(&p)[L], int at) POLYHIT_REFINE_INLINE {
@@ -90,23 +90,18 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         T_err = T_err + xsimd::abs(nk) * xsimd::abs(ck - ok), den_err = den_err + xsimd::abs(nk * dk);
       }
       T_err = T_err * D(5 * eps), den_err = den_err * D(3 * eps);
-      alignas(64) double qt[L], et[L];
-      std::uint32_t sure = hit_bits;
-      const auto quotient = [&](D num, D num_err, D divisor, D divisor_err, double(&q)[L],
-                                double(&err)[L]) POLYHIT_REFINE_INLINE {
-        const D inv = D(1.0) / divisor, ainv = xsimd::abs(inv), rel = divisor_err * ainv;
-        const DM ok = D(2.0) * divisor_err < xsimd::abs(divisor);
-        const D x = num * inv;
-        const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
-        x.store_aligned(q), e.store_aligned(err);
-        return simd::lane_bits64<Arch>(ok) & triangle::certain_lanes<Arch>(x, e);
+      // the lanes where num / by is certainly rounded as q (the double quotient) rounds
+      const auto certified = [&](const triangle::DivisorLanes<Arch>& by, D num, D num_err,
+                                 double(&q)[L]) POLYHIT_REFINE_INLINE {
+        const auto [x, e] = by(num, num_err);
+        x.store_aligned(q);
+        return by.ok & triangle::certain_lanes<Arch>(x, e);
       };
-      sure &= quotient(T, T_err, den, den_err, qt, et);
+      alignas(64) double qt[L];
+      const std::uint32_t sure = hit_bits & certified(triangle::DivisorLanes<Arch>(den, den_err), T, T_err, qt);
 
       // FanSigns: each vertex projected along d, X = A_{k+1} d_k - A_k d_{k+1}, Y likewise,
       // with bounds ex, ey; D(a, b) = X_a Y_b - Y_a X_b and its bound
-      int ak[L], ax[L], ay[L];
-      for (std::size_t j = 0; j < L; ++j) ak[j] = axis[j][0], ax[j] = axis[j][1], ay[j] = axis[j][2];
       const D dk = load_at(d, ak), dx = load_at(d, ax), dy = load_at(d, ay);
       const D o_k = load_at(o, ak), o_x = load_at(o, ax), o_y = load_at(o, ay);
       struct Point {
@@ -141,7 +136,7 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
       Point prev = project(1);
       Det d01 = det(p0, prev);
       std::uint32_t open = hit_bits, found = 0;
-      alignas(64) double qu[L], eu[L], qv[L], ev[L];
+      alignas(64) double qu[L], qv[L];
       for (int f = 0; f + 2 < most && open; ++f) {
         const Point next_point = project(f + 2);
         const Det next = det(p0, next_point), edge = det(prev, next_point);
@@ -149,7 +144,8 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         const DM pos1 = positive(d01), neg1 = negative(d01), pos2 = positive(edge), neg2 = negative(edge),
                  pos3 = positive(c), neg3 = negative(c);
         const DM crossed = (pos1 & pos2 & pos3) | (neg1 & neg2 & neg3);
-        const DM missed = (pos1 & neg3) | (neg1 & pos3) | ((pos1 | pos2 | pos3) & (neg1 | neg2 | neg3));
+        // (outside the wedge, pos1 & neg3 or neg1 & pos3, is a case of two certain signs that differ)
+        const DM missed = (pos1 | pos2 | pos3) & (neg1 | neg2 | neg3);
         std::uint32_t live = 0;
         for (std::size_t j = 0; j < L; ++j) live |= (f + 2 < count[j] ? 1u : 0u) << j;
         live &= open;
@@ -160,12 +156,12 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
           const D S = d01.value + edge.value + c.value;
           const D S_err = d01.err + edge.err + c.err +
                           D(2 * eps) * (xsimd::abs(d01.value) + xsimd::abs(edge.value) + xsimd::abs(c.value));
-          alignas(64) double fu[L], fue[L], fv[L], fve[L];
-          const std::uint32_t good =
-              quotient(c.value, c.err, S, S_err, fu, fue) & quotient(d01.value, d01.err, S, S_err, fv, fve);
+          const triangle::DivisorLanes<Arch> by(S, S_err);
+          alignas(64) double fu[L], fv[L];
+          const std::uint32_t good = certified(by, c.value, c.err, fu) & certified(by, d01.value, d01.err, fv);
           for (std::uint32_t bits = here; bits; bits &= bits - 1) {
             const int j = std::countr_zero(bits);
-            qu[j] = fu[j], eu[j] = fue[j], qv[j] = fv[j], ev[j] = fve[j];
+            qu[j] = fu[j], qv[j] = fv[j];
             fan[b + j] = f;
           }
           found |= here & good;
@@ -173,10 +169,9 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         open &= ~(here | stuck);
         prev = next_point, d01 = next;
       }
-      sure &= found;
       for (std::uint32_t bits = hit_bits; bits; bits &= bits - 1) {
         const std::size_t j = std::size_t(std::countr_zero(bits)), i = b + j;
-        if (sure >> j & 1u) {
+        if ((sure & found) >> j & 1u) {
           t[i] = static_cast<float>(qt[j]), u[i] = static_cast<float>(qu[j]), v[i] = static_cast<float>(qv[j]);
         } else {
           scalar(i);

@@ -61,6 +61,26 @@ std::uint32_t certain_lanes(xsimd::batch<double, Arch> x, xsimd::batch<double, A
   const auto off_midpoints = ((blo & below_float) != half) & ((bhi & below_float) != half);
   return simd::lane_bits64<Arch>(normal) & simd::lane_bits64<Arch>(one_gap & off_midpoints);
 }
+
+// exact_arith's Divisor and certified_quotient for a batch: one reciprocal of den~ (within
+// den_err) for every quotient by it; (num, num_err) gives the double quotient and the
+// bound on its error that certified_quotient rounds with. ok: bit j where 2 den_err < |den~|.
+template <class Arch>
+struct DivisorLanes {
+  using D = xsimd::batch<double, Arch>;
+  struct Quotient {
+    D x, err;
+  };
+  D inv, ainv, rel;
+  std::uint32_t ok;
+  DivisorLanes(D den, D den_err)
+      : inv(D(1.0) / den), ainv(xsimd::abs(inv)), rel(den_err * ainv),
+        ok(simd::lane_bits64<Arch>(D(2.0) * den_err < xsimd::abs(den))) {}
+  Quotient operator()(D num, D num_err) const {
+    const D x = num * inv;
+    return {x, D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * 0x1p-53) * xsimd::abs(x)};
+  }
+};
 }  // namespace
 
 // Lanes i < n with prims[i] non-null: the triangle prims[i]->head[0..8] hit by rays[i].
@@ -114,16 +134,12 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         const D s0 = det3(a[0], a[1], d), s2 = det3(a[2], a[0], d), T = det3(e1, e2, a[0]), den = det3(e1, e2, d);
         const D s0_err = D(det_bound) * permanent3(a[0], a[1], d), s2_err = D(det_bound) * permanent3(a[2], a[0], d);
         const D T_err = D(det_bound) * permanent3(e1, e2, a[0]), den_err = D(det_bound) * permanent3(e1, e2, d);
-        // exact_arith's Divisor and certified_quotient
-        const D inv = D(1.0) / den, ainv = xsimd::abs(inv);
-        const D rel = den_err * ainv;
-        const auto ok = D(2.0) * den_err < xsimd::abs(den);
         // each quotient and its bound; `sure` gathers the lanes certain in SIMD
-        const std::uint32_t ok_bits = simd::lane_bits64<Arch>(ok);
+        const DivisorLanes<Arch> by(den, den_err);
+        const std::uint32_t ok_bits = by.ok;
         std::uint32_t sure = ok_bits;
         const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
-          const D x = num * inv;
-          const D e = D(2.01) * (num_err * ainv + xsimd::abs(x) * rel) + D(3 * eps) * xsimd::abs(x);
+          const auto [x, e] = by(num, num_err);
           x.store_aligned(q), e.store_aligned(err);
           sure &= certain_lanes<Arch>(x, e);
         };

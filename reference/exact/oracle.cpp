@@ -20,6 +20,11 @@ using V3 = K::Vector_3;
 
 V3 vec(const Vec3& v) { return V3(double(v.x), double(v.y), double(v.z)); }  // floats are exact doubles
 
+// x == 0, exactly. Not CGAL::is_zero: in CGAL 5.5 that takes Lazy_exact_nt's exact value
+// every time (Algebraic_structure_traits' Is_zero, unfiltered), where CGAL::sign asks the
+// interval first. It was half of the polygon fuzz's time.
+bool is_zero(const FT& x) { return CGAL::sign(x) == CGAL::ZERO; }
+
 // Correct rounding of an exact value to float (see the header).
 float to_float(const FT& x) {
   std::pair<double, double> iv = CGAL::to_interval(x);
@@ -265,7 +270,7 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
     if (zeros == 3) continue;  // the line lies in the plane, or the triangle is degenerate
     const V3 n = CGAL::cross_product(b - a, c - a);
     const FT nd = n * d;
-    if (CGAL::is_zero(nd)) continue;  // parallel (and not in the plane): never met
+    if (is_zero(nd)) continue;  // parallel (and not in the plane): never met
     if (ties == Ties::perturb && zeros > 0) {
       const int p0 = perturbed_side(a, b, d, ray);
       if (p0 == 0 || perturbed_side(b, c, d, ray) != p0 || perturbed_side(c, a, d, ray) != p0) continue;
@@ -334,7 +339,7 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
     margin = std::min(margin, margin_of(poly.vertices, poly.normal, poly.centre, ray));
     const V3 n = vec(poly.normal);
     const FT nd = n * d;
-    if (CGAL::is_zero(nd)) continue;
+    if (is_zero(nd)) continue;
     if (cull && CGAL::is_positive(nd)) continue;
     const FT t = (n * (vec(poly.centre) - o)) / nd;
     bool at_end = false;
@@ -364,7 +369,7 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
         const std::size_t j = (i + 1) % m;
         const FT cross = x[i] * y[j] - y[i] * x[j];  // > 0: the origin is left of i -> j
         // the origin on the closed segment i -> j
-        if (CGAL::is_zero(cross) && CGAL::compare(CGAL::min(x[i], x[j]), FT(0)) != CGAL::LARGER &&
+        if (is_zero(cross) && CGAL::compare(CGAL::min(x[i], x[j]), FT(0)) != CGAL::LARGER &&
             CGAL::compare(CGAL::max(x[i], x[j]), FT(0)) != CGAL::SMALLER &&
             CGAL::compare(CGAL::min(y[i], y[j]), FT(0)) != CGAL::LARGER &&
             CGAL::compare(CGAL::max(y[i], y[j]), FT(0)) != CGAL::SMALLER) {
@@ -397,13 +402,13 @@ std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray) {
   s << "exact: det(A,B,d) " << side(a, b, d) << ", det(B,C,d) " << side(b, c, d) << ", det(C,A,d) " << side(c, a, d);
   const V3 n = CGAL::cross_product(b - a, c - a);
   const FT nd = n * d;
-  if (CGAL::is_zero(nd)) {
+  if (is_zero(nd)) {
     s << "; parallel";
   } else {
     const FT t = (n * a) / nd;
     s << "; t = " << to_float(t) << " (" << std::hexfloat << to_float(t) << std::defaultfloat << ")";
     const FT U = CGAL::determinant(b, c, d), V = CGAL::determinant(c, a, d), W = CGAL::determinant(a, b, d);
-    if (!CGAL::is_zero(U + V + W))
+    if (!is_zero(U + V + W))
       s << ", u = " << CGAL::to_double(V / (U + V + W)) << ", v = " << CGAL::to_double(W / (U + V + W));
   }
   const auto r = trace_triangles({tri}, ray);

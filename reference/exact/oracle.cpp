@@ -150,10 +150,10 @@ RayResult finish(std::vector<Candidate>& c) {
 // sign of det(a, b, d): the orientation of the ray's line about the edge a -> b (a, b relative to o)
 int side(const V3& a, const V3& b, const V3& d) { return static_cast<int>(CGAL::orientation(a, b, d)); }
 
-// The fast path of the polygon oracle: the same signs from CGAL's exact (statically
-// filtered) orientation predicate on double points, with no constructions. It needs o + d
-// and o + e1 to be exact in double (checked); it gives up (nullopt) on any zero sign,
-// where the exact path decides the boundary.
+// The fast paths of the oracles: the same signs from CGAL's exact (statically filtered)
+// orientation predicate on double points, with no constructions. They need o + d (and,
+// for polygons, o + e1) to be exact in double (checked); the polygon path gives up
+// (nullopt) on any zero sign, where the exact path decides the boundary.
 using EP = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = EP::Point_3;
 
@@ -162,22 +162,43 @@ bool exact_sum(double a, double b, double& s) {
   return s - a == b && s - b == a;
 }
 
-struct FastFrame {
+P3 point(const Vec3& v) { return P3(v.x, v.y, v.z); }
+
+// The points o and o + d of the line, when o + d is exact in double.
+struct FastLine {
   bool ok = false;
-  P3 o, od, oe1;
+  P3 o, od;
+  // det(A - o, B - o, d) = orient3d(o, A, B, o + d): the sign of side(A - o, B - o, d)
+  int side(const P3& A, const P3& B) const { return static_cast<int>(CGAL::orientation(o, A, B, od)); }
+};
+
+FastLine fast_line(const Ray& r) {
+  FastLine f;
+  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+  double a[3];
+  for (int k = 0; k < 3; ++k)
+    if (!exact_sum(o[k], d[k], a[k])) return f;
+  f.o = P3(o[0], o[1], o[2]), f.od = P3(a[0], a[1], a[2]);
+  f.ok = true;
+  return f;
+}
+
+struct FastFrame : FastLine {
+  P3 oe1;
 };
 
 FastFrame fast_frame(const Ray& r, const V3& axis) {
   FastFrame f;
+  static_cast<FastLine&>(f) = fast_line(r);
+  if (!f.ok) return f;
   // e1 = d x axis: with a unit axis its components are +-d components or 0, exact in double
   const double ax = CGAL::to_double(axis.x()), ay = CGAL::to_double(axis.y()), az = CGAL::to_double(axis.z());
   const double e1[3] = {r.d.y * az - r.d.z * ay, r.d.z * ax - r.d.x * az, r.d.x * ay - r.d.y * ax};
-  double a[3], b[3];
-  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+  const double o[3] = {r.o.x, r.o.y, r.o.z};
+  double b[3];
   for (int k = 0; k < 3; ++k)
-    if (!exact_sum(o[k], d[k], a[k]) || !exact_sum(o[k], e1[k], b[k])) return f;
-  f.o = P3(o[0], o[1], o[2]), f.od = P3(a[0], a[1], a[2]), f.oe1 = P3(b[0], b[1], b[2]);
-  f.ok = true;
+    if (!exact_sum(o[k], e1[k], b[k])) f.ok = false;
+  if (f.ok) f.oe1 = P3(b[0], b[1], b[2]);
   return f;
 }
 
@@ -187,7 +208,7 @@ std::optional<int> fast_winding(const std::vector<Vec3>& poly, const FastFrame& 
   std::vector<P3> v(m);
   std::vector<int> ys(m);
   for (std::size_t i = 0; i < m; ++i) {
-    v[i] = P3(poly[i].x, poly[i].y, poly[i].z);
+    v[i] = point(poly[i]);
     // y_i = (v_i - o) . (d x e1) = det(v_i - o, d, e1), with e1 = d x axis
     ys[i] = static_cast<int>(CGAL::orientation(f.o, v[i], f.od, f.oe1));
     if (ys[i] == 0) return std::nullopt;
@@ -197,7 +218,7 @@ std::optional<int> fast_winding(const std::vector<Vec3>& poly, const FastFrame& 
     const std::size_t j = (i + 1) % m;
     if ((ys[i] > 0) == (ys[j] > 0)) continue;  // no crossing of the line y = 0
     // the 2D cross x_i y_j - y_i x_j has the sign of det(v_i - o, v_j - o, d)
-    const int c = static_cast<int>(CGAL::orientation(f.o, v[i], v[j], f.od));
+    const int c = f.side(v[i], v[j]);
     if (c == 0) return std::nullopt;
     if (ys[j] > 0 && c > 0) ++w;
     if (ys[j] < 0 && c < 0) --w;
@@ -250,24 +271,32 @@ int perturbed_side(const V3& a, const V3& b, const V3& d, const Ray& ray) {
 RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ray& ray, bool cull, Ties ties) {
   if (!ray_valid(ray)) return RayResult{false, {}, -1, false};
   const V3 o = vec(ray.o), d = vec(ray.d);
+  const FastLine line = fast_line(ray);
   std::vector<Candidate> found;
   double margin = std::numeric_limits<double>::infinity();
   for (std::uint32_t p = 0; p < tris.size(); ++p) {
+    const auto& T = tris[p];
     {
-      const Vec3 &A = tris[p][0], &B = tris[p][1], &C = tris[p][2];
+      const Vec3 &A = T[0], &B = T[1], &C = T[2];
       const double e1[3] = {double(B.x) - A.x, double(B.y) - A.y, double(B.z) - A.z};
       const double e2[3] = {double(C.x) - A.x, double(C.y) - A.y, double(C.z) - A.z};
       const double nn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
       const Vec3 nf{float(nn[0]), float(nn[1]), float(nn[2])};
       margin = std::min(margin, margin_of({A, B, C}, nf, A, ray));
     }
-    const V3 a = vec(tris[p][0]) - o, b = vec(tris[p][1]) - o, c = vec(tris[p][2]) - o;
-    // the line's orientation about each edge
-    const int sab = side(a, b, d), sbc = side(b, c, d), sca = side(c, a, d);
-    const int pos = (sab > 0) + (sbc > 0) + (sca > 0), neg = (sab < 0) + (sbc < 0) + (sca < 0);
+    // the line's orientation about each edge, without constructions where the line
+    // allows: most triangles are missed
+    const auto sides = [&](const auto& side_of) {
+      return std::array<int, 3>{side_of(T[0], T[1]), side_of(T[1], T[2]), side_of(T[2], T[0])};
+    };
+    const std::array<int, 3> s =
+        line.ok ? sides([&](const Vec3& A, const Vec3& B) { return line.side(point(A), point(B)); })
+                : sides([&](const Vec3& A, const Vec3& B) { return side(vec(A) - o, vec(B) - o, d); });
+    const int pos = (s[0] > 0) + (s[1] > 0) + (s[2] > 0), neg = (s[0] < 0) + (s[1] < 0) + (s[2] < 0);
     if (pos && neg) continue;  // outside
     const int zeros = 3 - pos - neg;
     if (zeros == 3) continue;  // the line lies in the plane, or the triangle is degenerate
+    const V3 a = vec(T[0]) - o, b = vec(T[1]) - o, c = vec(T[2]) - o;
     const V3 n = CGAL::cross_product(b - a, c - a);
     const FT nd = n * d;
     if (is_zero(nd)) continue;  // parallel (and not in the plane): never met

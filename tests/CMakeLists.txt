@@ -18,6 +18,14 @@ polyhit_test(triangle_cases_test)
 polyhit_test(polygon_cases_test)
 polyhit_test(exact_test)
 polyhit_test(exact_polygon_test)
+# the exact frame's 256-bit integers, an internal header of kernels/, against GMP
+polyhit_test(wide_int_test)
+target_include_directories(wide_int_test PRIVATE ${PROJECT_SOURCE_DIR}/kernels/src)
+target_link_libraries(wide_int_test PRIVATE gmpxx gmp)
+# ... and the correct rounding of their quotients to float
+polyhit_test(round_to_float_test)
+target_include_directories(round_to_float_test PRIVATE ${PROJECT_SOURCE_DIR}/kernels/src)
+target_link_libraries(round_to_float_test PRIVATE gmpxx gmp)
 # the exact refinement's SIMD rounding certificate, compiled once per SIMD ISA as the
 # kernels are (cmake/Isas.cmake), each case skipped on a CPU without its ISA
 include(${PROJECT_SOURCE_DIR}/cmake/Isas.cmake)

@@ -5,19 +5,57 @@
 
 namespace polyhit::exact_arith {
 
+namespace {
+// The sign of num / den - m for a finite double m, exactly: m = M 2^E with M a 53-bit
+// integer, so it is the sign of num 2^-E - M den (or of num - M den 2^E) times den's, in
+// integers; no fraction is formed, so none is reduced.
+int compare_quotient(const mpz_class& num, const mpz_class& den, double m) {
+  int e;
+  const double f = std::frexp(m, &e);  // m = f 2^e, 1/2 <= |f| < 1
+  const mpz_class M(std::ldexp(f, 53));
+  const int E = e - 53;
+  mpz_class lhs = num, rhs = M * den;
+  if (E >= 0) rhs <<= E;
+  else lhs <<= -E;
+  return sign(mpz_class(lhs - rhs)) * sign(den);
+}
+
+// The point halfway from float f to its neighbour g: exact in double; past +-max_float it
+// is the overflow threshold, 2^128 - 2^103 (at or beyond it, round-to-nearest gives inf).
+double midpoint(float f, float g) {
+  if (std::isinf(g)) return std::copysign(0x1p128 - 0x1p103, g);
+  return (double(f) + double(g)) / 2;
+}
+
+}  // namespace
+
 float round_to_float(const mpz_class& num, const mpz_class& den) {
-  mpq_class x(num, den);
-  x.canonicalize();
-  const float f = static_cast<float>(x.get_d());
-  float best = f;
-  mpq_class best_gap = abs(x - mpq_class(f));
-  for (const float g : {next_float(f, false), next_float(f, true)}) {
-    if (std::isinf(g)) continue;
-    const mpq_class gap = abs(x - mpq_class(g));
-    const int c = cmp(gap, best_gap);
-    if (c < 0 || (c == 0 && (std::bit_cast<std::uint32_t>(g) & 1u) == 0)) best = g, best_gap = gap;
+  if (sign(num) == 0) return 0.f;
+  // A guess within a few double ulps of num / den: the quotient of their leading 53 bits,
+  // with the exponents apart (so no magnitude overflows the double). Its rounding to float
+  // is the correct rounding or next to it; the midpoints to the neighbours, compared
+  // exactly, settle which (ties to even).
+  long en, ed;
+  const double mn = mpz_get_d_2exp(&en, num.get_mpz_t()), md = mpz_get_d_2exp(&ed, den.get_mpz_t());
+  const long shift = std::clamp(en - ed, -2000L, 2000L);  // beyond float's range either way
+  float f = static_cast<float>(std::ldexp(mn / md, static_cast<int>(shift)));
+  if (std::isinf(f)) f = std::copysign(std::numeric_limits<float>::max(), f);
+  const auto odd = [](float x) { return (std::bit_cast<std::uint32_t>(x) & 1u) != 0; };
+  for (int step = 0; step < 4 && std::isfinite(f); ++step) {
+    const float up = next_float(f, true), down = next_float(f, false);
+    const int above = compare_quotient(num, den, midpoint(f, up));
+    if (above > 0 || (above == 0 && odd(f))) {
+      f = up;
+      continue;
+    }
+    const int below = compare_quotient(num, den, midpoint(f, down));
+    if (below < 0 || (below == 0 && odd(f))) {
+      f = down;
+      continue;
+    }
+    break;
   }
-  return best;
+  return f;
 }
 
 bool round_certified(double x, double err, float& out) {

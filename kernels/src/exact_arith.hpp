@@ -14,6 +14,7 @@
 #include <span>
 
 #include "polyhit/triangle/exact_lane.hpp"
+#include "wide_int.hpp"
 
 namespace polyhit::exact_arith {
 
@@ -47,25 +48,42 @@ inline double permanent3(const double (&x)[3], const double (&y)[3], const doubl
 }
 
 // The exact frame is in integers: every input times 2^shift, one shift that makes them
-// all integers (the smallest exponent of their last bits), so GMP works on a few limbs and
-// never reduces fractions. A product of j inputs is then scaled by 2^(j shift), which
+// all integers (the smallest exponent of their last bits), so the arithmetic is exact in
+// 256-bit integers where their range allows, and GMP works on a few limbs otherwise; no
+// fraction is ever reduced. A product of j inputs is then scaled by 2^(j shift), which
 // cancels in quotients of equal degree and leaves every sign alone.
 struct Fixed {
   int shift = 0;
+  int width = 0;  // every input is below 2^width once scaled
   Fixed(const Ray& r, std::initializer_list<std::span<const float>> inputs) {
-    int low = 1 << 30;
+    int low = 1 << 30, high = -(1 << 30);
     const auto see = [&](float x) {
       int e;
-      if (x != 0) std::frexp(x, &e), low = std::min(low, e - 24);  // x = m 2^(e-24), m an integer
+      // x = m 2^(e-24), m an integer, and |x| < 2^e
+      if (x != 0) std::frexp(x, &e), low = std::min(low, e - 24), high = std::max(high, e);
     };
     for (int k = 0; k < 3; ++k) see(r.o[k]), see(r.d[k]);
     for (const auto& in : inputs)
       for (const float x : in) see(x);
     shift = low == (1 << 30) ? 0 : -low;
+    width = low == (1 << 30) ? 0 : high + shift;
   }
   // exact: |x| 2^shift < 2^128 2^150 fits a double, and is an integer
   mpz_class operator()(float x) const { return mpz_class(std::ldexp(double(x), shift)); }
+
+  // Whether the triangle frame's values fit Wide (wide_int.hpp): its rows (differences of
+  // inputs) are below 2^(width+1), so a 3x3 determinant of them is below 6 2^(3 width + 3)
+  // < 2^(3 width + 6), and the tie rule's 2x2 minors far less; 3 width + 6 <= 255.
+  bool fits_wide() const { return width <= 83; }
+  struct ToWide {
+    int shift;
+    Wide operator()(float x) const { return Wide(std::ldexp(double(x), shift)); }
+  };
+  ToWide wide() const { return {shift}; }
 };
+
+inline const mpz_class& to_mpz(const mpz_class& x) { return x; }
+inline mpz_class to_mpz(const Wide& x) { return x.to_mpz(); }
 
 inline const auto to_double = [](float x) { return double(x); };
 
@@ -77,9 +95,9 @@ inline float next_float(float f, bool up) {
   return std::bit_cast<float>((f > 0) == up ? b + 1 : b - 1);  // the magnitude grows or shrinks
 }
 
-// num / den rounded to the nearest float, ties to even. mpq_get_d truncates to a double,
-// and its rounding to float is one of the two floats around x; the nearest of it and its
-// neighbours, compared exactly, is the correct rounding.
+// num / den rounded to the nearest float, ties to even, overflowing to inf at 2^128 - 2^103
+// as IEEE's round-to-nearest does. A double guess, then exact comparisons in integers
+// with the midpoints to its neighbours (no fraction, so no gcd).
 float round_to_float(const mpz_class& num, const mpz_class& den);
 
 // x~ rounded to float, when that is certainly x's correct rounding: x lies within

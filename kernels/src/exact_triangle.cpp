@@ -51,13 +51,14 @@ struct Bounds {
 // o + eps1 w1 + eps2 w2 (0 < eps2 << eps1 -> 0), w1 and w2 the unit vectors of axes k+1 and
 // k+2 (mod 3), k the first axis of largest |d_k|. With e = b - a that sign is the first
 // nonzero of  det(a - o, b - o, d),  -(e x d)[k+1],  -(e x d)[k+2].
-int perturbed_sign(const Frame<mpz_class>& f, int edge, int k) {
+template <class R>
+int perturbed_sign(const Frame<R>& f, int edge, int k) {
   if (const int s = sign(f.s[edge])) return s;
   const int i = edge, j = (edge + 1) % 3;
-  mpz_class e[3];
+  R e[3];
   for (int c = 0; c < 3; ++c) e[c] = f.a[j][c] - f.a[i][c];  // (b - o) - (a - o) = b - a
   for (const int c : {(k + 1) % 3, (k + 2) % 3}) {
-    const mpz_class cross = e[(c + 1) % 3] * f.d[(c + 2) % 3] - e[(c + 2) % 3] * f.d[(c + 1) % 3];
+    const R cross = e[(c + 1) % 3] * f.d[(c + 2) % 3] - e[(c + 2) % 3] * f.d[(c + 1) % 3];
     if (const int s = sign(cross)) return -s;
   }
   return 0;  // e parallel to d: the plane is parallel to d, which is a miss anyway
@@ -72,23 +73,34 @@ int dominant_axis(const Ray& r) {
 
 // The tie rule's verdict: +1 or -1 when the perturbed line crosses the triangle (the three
 // perturbed signs, which are then that one), 0 when it misses.
-int perturbed_crossing(const Frame<mpz_class>& f, const Ray& r) {
+template <class R>
+int perturbed_crossing(const Frame<R>& f, const Ray& r) {
   const int k = dominant_axis(r);
   const int s0 = perturbed_sign(f, 0, k);
   if (s0 == 0 || perturbed_sign(f, 1, k) != s0 || perturbed_sign(f, 2, k) != s0) return 0;
   return s0;
 }
 
+// fn(the exact frame): in 256-bit integers where the inputs' range allows
+// (Fixed::fits_wide: all but extreme spreads of magnitude), else in GMP.
+template <class Fn>
+auto with_exact_frame(const Ray& r, const float* v, Fn&& fn) {
+  const Fixed fixed(r, {{v, 9}});
+  if (fixed.fits_wide()) return fn(Frame<Wide>(r, v, fixed.wide()));
+  return fn(Frame<mpz_class>(r, v, fixed));
+}
+
 Decision decide_exactly(const Ray& r, const float* v, bool cull) {
   count(counters.decide_gmp);
-  const Frame<mpz_class> f(r, v, Fixed(r, {{v, 9}}));
-  const int s0 = perturbed_crossing(f, r);
-  if (s0 == 0) return {false, 0, 0};
-  // equal perturbed signs make den nonzero with that sign (the perturbation terms of the
-  // three edges cancel in the sum, so den is a sum of three same-sign values)
-  if (cull && s0 > 0) return {false, 0, 0};  // d.N > 0: a back face
-  const Depth d = depth_exactly(r, f.T, f.den);
-  return {d.hit, d.t, d.t_err};
+  return with_exact_frame(r, v, [&](const auto& f) -> Decision {
+    const int s0 = perturbed_crossing(f, r);
+    if (s0 == 0) return {false, 0, 0};
+    // equal perturbed signs make den nonzero with that sign (the perturbation terms of the
+    // three edges cancel in the sum, so den is a sum of three same-sign values)
+    if (cull && s0 > 0) return {false, 0, 0};  // d.N > 0: a back face
+    const Depth d = depth_exactly(r, to_mpz(f.T), to_mpz(f.den));
+    return {d.hit, d.t, d.t_err};
+  });
 }
 
 }  // namespace
@@ -144,7 +156,7 @@ int crossing_sign(const Ray& r, const float* v, bool& exact) {
   if (pos && neg) return 0;
   if (pos == 3 || neg == 3) return pos ? 1 : -1;
   exact = true;
-  return perturbed_crossing(Frame<mpz_class>(r, v, Fixed(r, {{v, 9}})), r);
+  return with_exact_frame(r, v, [&](const auto& f) { return perturbed_crossing(f, r); });
 }
 
 int compare_t(const Ray& r, const float* va, const float* vb) {
@@ -155,8 +167,10 @@ int compare_t(const Ray& r, const float* va, const float* vb) {
   const int order = compare_in_double(a.T, ea.T_err, a.den, ea.den_err, b.T, eb.T_err, b.den, eb.den_err, sure);
   if (sure) return order;
   count(counters.order_gmp);
-  const Frame<mpz_class> A(r, va, Fixed(r, {{va, 9}})), B(r, vb, Fixed(r, {{vb, 9}}));
-  return sign(A.T * B.den - B.T * A.den) * sign(A.den) * sign(B.den);
+  // T_a den_b has degree 6, past Wide's range: the products in GMP
+  const auto [Ta, dena] = with_exact_frame(r, va, [](const auto& f) { return std::pair(to_mpz(f.T), to_mpz(f.den)); });
+  const auto [Tb, denb] = with_exact_frame(r, vb, [](const auto& f) { return std::pair(to_mpz(f.T), to_mpz(f.den)); });
+  return sign(mpz_class(Ta * denb - Tb * dena)) * sign(dena) * sign(denb);
 }
 
 bool barycentrics(const Ray& r, const float* v, float& u, float& w) {
@@ -165,8 +179,11 @@ bool barycentrics(const Ray& r, const float* v, float& u, float& w) {
   const Divisor by(f.den, b.den_err);
   if (certified_quotient(f.s[2], b.s_err[2], by, u) & certified_quotient(f.s[0], b.s_err[0], by, w))
     return false;
-  const Frame<mpz_class> x(r, v, Fixed(r, {{v, 9}}));
-  u = round_to_float(x.s[2], x.den), w = round_to_float(x.s[0], x.den);
+  with_exact_frame(r, v, [&](const auto& x) {
+    const mpz_class den = to_mpz(x.den);
+    u = round_to_float(to_mpz(x.s[2]), den), w = round_to_float(to_mpz(x.s[0]), den);
+    return 0;
+  });
   return true;
 }
 
@@ -180,8 +197,11 @@ void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
       certified_quotient(f.s[0], b.s_err[0], by, w))
     return;
   count(counters.refine_gmp);
-  const Frame<mpz_class> x(r, v, Fixed(r, {{v, 9}}));
-  t = round_to_float(x.T, x.den), u = round_to_float(x.s[2], x.den), w = round_to_float(x.s[0], x.den);
+  with_exact_frame(r, v, [&](const auto& x) {
+    const mpz_class den = to_mpz(x.den);
+    t = round_to_float(to_mpz(x.T), den), u = round_to_float(to_mpz(x.s[2]), den), w = round_to_float(to_mpz(x.s[0]), den);
+    return 0;
+  });
 }
 
 }  // namespace polyhit::triangle::exact_lane

@@ -104,6 +104,21 @@ TEST_P(PolygonCases, BoundaryPointsFollowTheTestsRule) {
       case PolygonTest::winding_angle:
         if (vertex) expect_miss(h);
         break;
+      case PolygonTest::exact:
+        // the tie rule: d = -z, so the line moves by +eps1 x and +eps2 y (eps2 << eps1), and
+        // a boundary point of the unit square is claimed where that moved point is inside;
+        // its fan triangle is the one the moved point lies in (below the diagonal y = x:
+        // fan 0, the first to be crossed)
+        if (b.x < 1 && b.y < 1) {
+          const std::uint32_t fan = b.y <= b.x ? 0 : 1;
+          // p = u V[fan+1] + v V[fan+2], solved in the plane
+          const Vec3 p1 = unit_square[fan + 1], p2 = unit_square[fan + 2];
+          const float det = p1.x * p2.y - p1.y * p2.x;
+          expect_hit(h, 1.f, fan, (b.x * p2.y - b.y * p2.x) / det, (p1.x * b.y - p1.y * b.x) / det);
+        } else {
+          expect_miss(h);
+        }
+        break;
       case PolygonTest::halfspace:
       case PolygonTest::fan_barycentric: {
         ASSERT_EQ(h.prim[0], 0u);

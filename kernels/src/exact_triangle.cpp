@@ -168,8 +168,9 @@ int compare_t(const Ray& r, const float* va, const float* vb) {
   if (sure) return order;
   count(counters.order_gmp);
   // T_a den_b has degree 6, past Wide's range: the products in GMP
-  const auto [Ta, dena] = with_exact_frame(r, va, [](const auto& f) { return std::pair(to_mpz(f.T), to_mpz(f.den)); });
-  const auto [Tb, denb] = with_exact_frame(r, vb, [](const auto& f) { return std::pair(to_mpz(f.T), to_mpz(f.den)); });
+  const auto plane = [](const auto& f) { return std::pair(to_mpz(f.T), to_mpz(f.den)); };
+  const auto [Ta, dena] = with_exact_frame(r, va, plane);
+  const auto [Tb, denb] = with_exact_frame(r, vb, plane);
   return sign(mpz_class(Ta * denb - Tb * dena)) * sign(dena) * sign(denb);
 }
 
@@ -182,7 +183,6 @@ bool barycentrics(const Ray& r, const float* v, float& u, float& w) {
   with_exact_frame(r, v, [&](const auto& x) {
     const mpz_class den = to_mpz(x.den);
     u = round_to_float(to_mpz(x.s[2]), den), w = round_to_float(to_mpz(x.s[0]), den);
-    return 0;
   });
   return true;
 }
@@ -200,7 +200,6 @@ void refine(const Ray& r, const float* v, float& t, float& u, float& w) {
   with_exact_frame(r, v, [&](const auto& x) {
     const mpz_class den = to_mpz(x.den);
     t = round_to_float(to_mpz(x.T), den), u = round_to_float(to_mpz(x.s[2]), den), w = round_to_float(to_mpz(x.s[0]), den);
-    return 0;
   });
 }
 

@@ -58,8 +58,8 @@ bool is_compiled(Isa isa) {
 }
 
 namespace {
-// The best supported ISA: compiled in and run by this CPU.
-// the widest ISA this build and CPU both have (all_isas is narrowest first)
+// The best supported ISA: the widest one compiled in and run by this CPU (all_isas is
+// narrowest first).
 Isa usable_best() {
   for (auto isa = all_isas.rbegin(); isa != all_isas.rend(); ++isa)
     if (is_supported(*isa)) return *isa;

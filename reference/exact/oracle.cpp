@@ -197,8 +197,11 @@ FastFrame fast_frame(const Ray& r, const V3& axis) {
   const double o[3] = {r.o.x, r.o.y, r.o.z};
   double b[3];
   for (int k = 0; k < 3; ++k)
-    if (!exact_sum(o[k], e1[k], b[k])) f.ok = false;
-  if (f.ok) f.oe1 = P3(b[0], b[1], b[2]);
+    if (!exact_sum(o[k], e1[k], b[k])) {
+      f.ok = false;
+      return f;
+    }
+  f.oe1 = P3(b[0], b[1], b[2]);
   return f;
 }
 
@@ -286,12 +289,10 @@ RayResult trace_triangles(const std::vector<std::array<Vec3, 3>>& tris, const Ra
     }
     // the line's orientation about each edge, without constructions where the line
     // allows: most triangles are missed
-    const auto sides = [&](const auto& side_of) {
-      return std::array<int, 3>{side_of(T[0], T[1]), side_of(T[1], T[2]), side_of(T[2], T[0])};
+    const auto edge_side = [&](const Vec3& A, const Vec3& B) {
+      return line.ok ? line.side(point(A), point(B)) : side(vec(A) - o, vec(B) - o, d);
     };
-    const std::array<int, 3> s =
-        line.ok ? sides([&](const Vec3& A, const Vec3& B) { return line.side(point(A), point(B)); })
-                : sides([&](const Vec3& A, const Vec3& B) { return side(vec(A) - o, vec(B) - o, d); });
+    const int s[3] = {edge_side(T[0], T[1]), edge_side(T[1], T[2]), edge_side(T[2], T[0])};
     const int pos = (s[0] > 0) + (s[1] > 0) + (s[2] > 0), neg = (s[0] < 0) + (s[1] < 0) + (s[2] < 0);
     if (pos && neg) continue;  // outside
     const int zeros = 3 - pos - neg;

@@ -118,8 +118,7 @@ struct ExactRule {
     using M = typename simd::lanes<Arch>::M;
     using I = typename simd::lanes<Arch>::I;
     const auto& r = rd.ray;
-    const auto min = [](F a, F b) { return simd::select(a < b, a, b); };
-    const auto max = [](F a, F b) { return simd::select(a > b, a, b); };
+    using simd::max, simd::min;
     hit.t = F(simd::inf), hit.U = hit.V = F(0.f), hit.den = F(1.f), hit.fan = I(0);
 
     // First, a line farther from c than the ball's radius misses the polygon (under the
@@ -162,13 +161,15 @@ struct ExactRule {
       F min_y = simd::abs(Y1), min_d(simd::inf);
       F winding(0.f);
       M odd(false), up1 = Y1 > zero;
+      // No live() masks: a lane's slots past its own n + 1 repeat vertex 0 (prepared.cpp),
+      // so its dead edges are the point v0, whose |Y| is already in min_y and which
+      // straddles nothing (up1 == up, X and Y being computed alike).
       for (int i = 0; i < prim.max_count(); ++i) {
         F X2, Y2;
         project(i + 1, X2, Y2);
-        const M lv = prim.live(i);
-        min_y = simd::select(lv, min(min_y, simd::abs(Y2)), min_y);
+        min_y = min(min_y, simd::abs(Y2));
         const M up = Y2 > zero;
-        const M straddles = lv & simd::mask_xor(up1, up);
+        const M straddles = simd::mask_xor(up1, up);
         const F D = X1 * Y2 - Y1 * X2;
         min_d = simd::select(straddles, min(min_d, simd::abs(D)), min_d);
         // upward with D > 0 or downward with D < 0; D = 0 (or NaN) leaves the lane uncertified

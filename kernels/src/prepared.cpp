@@ -31,7 +31,8 @@ Blocks make_blocks(const Prepared& P, const std::vector<std::size_t>& order, con
       if (!real) continue;
       for (int f = 0; f < P.head_floats; ++f)
         out.head[head + static_cast<std::size_t>(f) * block_lanes + lane] = P.head[p * P.head_floats + f];
-      // slots past this polygon's own n+1 repeat its last slot; live() masks them anyway
+      // slots past this polygon's own n+1 repeat its last slot (vertex 0 again), so its dead
+      // edges are a point: polygon/exact.hpp counts on that
       for (int s = 0; s <= max_count && P.slot_floats; ++s) {
         const int src = std::min(s, P.count[p]);
         for (int f = 0; f < P.slot_floats; ++f)

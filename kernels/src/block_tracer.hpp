@@ -69,9 +69,15 @@ struct TracerBase {
   RayData rd;
   const RayView& rays;
   std::size_t ray;  // its index in rays
+  bool cull;        // the query's culling (with_cull)
 
   TracerBase(const Job& job, const Blocks& B_, std::size_t i, int key)
-      : P(*job.prims), B(B_), rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)), rays(job.rays), ray(i) {}
+      : P(*job.prims),
+        B(B_),
+        rd(Method::prepare(broadcast_ray<Arch>(job.rays, i), key)),
+        rays(job.rays),
+        ray(i),
+        cull(job.cull) {}
 
   // A hit on primitive prim, as the caller gets it: exact_order methods refine t, u, v and
   // fan; the others divide U and V by den.
@@ -81,7 +87,7 @@ struct TracerBase {
   }
 };
 
-template <class Method_, bool Cull, bool AnyHit, class Arch>
+template <class Method_, bool AnyHit, class Arch>
 struct BlockTracer : TracerBase<Method_, Arch> {
   using Base = TracerBase<Method_, Arch>;
   using typename Base::Method, typename Base::M, typename Base::I;
@@ -98,25 +104,27 @@ struct BlockTracer : TracerBase<Method_, Arch> {
   // hit) or a closer one (closest hit).
   bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = all_prims) {
     M improved(false);
-    for_each_lane_group<Arch>(P, B, b, lo, hi, [&](I pid, M real, const LanePrims<Arch>& prim, int key) {
-      simd::Candidate<Arch> c;
-      const M hit = Method::template test<Cull, Arch>(real, rd, prim, key, c);
-      if constexpr (AnyHit) {
-        if (simd::any(hit)) any = true;
-        return any;  // early exit
-      } else {
-        // lanes see primitives out of index order, so a tie in t goes to the lower index explicitly
-        M closer;
-        if constexpr (exact_order<Method>) {
-          closer = exact_closer<Method, Arch>(hit, c, pid, best, P,
-                                              [&](std::size_t) { return scalar_ray(this->rays, this->ray); });
+    with_cull(this->cull, [&]<bool Cull>() {
+      for_each_lane_group<Arch>(P, B, b, lo, hi, [&](I pid, M real, const LanePrims<Arch>& prim, int key) {
+        simd::Candidate<Arch> c;
+        const M hit = Method::template test<Cull, Arch>(real, rd, prim, key, c);
+        if constexpr (AnyHit) {
+          if (simd::any(hit)) any = true;
+          return any;  // early exit
         } else {
-          closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
+          // lanes see primitives out of index order, so a tie in t goes to the lower index explicitly
+          M closer;
+          if constexpr (exact_order<Method>) {
+            closer = exact_closer<Method, Arch>(hit, c, pid, best, P,
+                                                [&](std::size_t) { return scalar_ray(this->rays, this->ray); });
+          } else {
+            closer = hit & ((c.t < best.t) | ((c.t == best.t) & LanePrims<Arch>::int_less(pid, best.prim)));
+          }
+          best.template take<Method::reports_fan>(closer, c, pid);
+          improved = improved | closer;
+          return false;
         }
-        best.template take<Method::reports_fan>(closer, c, pid);
-        improved = improved | closer;
-        return false;
-      }
+      });
     });
     if constexpr (AnyHit) {
       return any;

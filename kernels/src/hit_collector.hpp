@@ -7,7 +7,7 @@
 
 namespace polyhit::detail {
 
-template <class Method_, bool Cull, class Arch>
+template <class Method_, class Arch>
 struct HitCollector : TracerBase<Method_, Arch> {
   using Base = TracerBase<Method_, Arch>;
   using typename Base::Method, typename Base::M, typename Base::I;
@@ -25,18 +25,20 @@ struct HitCollector : TracerBase<Method_, Arch> {
 
   // Always false: a hit never narrows what the drivers search.
   bool test_block(std::size_t b, std::int32_t lo = 0, std::int32_t hi = all_prims) {
-    for_each_lane_group<Arch>(P, B, b, lo, hi, [&](I pid, M real, const LanePrims<Arch>& prim, int key) {
-      simd::Candidate<Arch> c;
-      const M hit = Method::template test<Cull, Arch>(real, rd, prim, key, c);
-      if (simd::none(hit)) return false;
-      // facing by the culling rule itself: a front face is what the culled test keeps
-      M front = hit;
-      if constexpr (!Cull) {
-        simd::Candidate<Arch> culled;
-        front = Method::template test<true, Arch>(hit, rd, prim, key, culled);
-      }
-      emit(pid, hit, front, c);
-      return false;
+    with_cull(this->cull, [&]<bool Cull>() {
+      for_each_lane_group<Arch>(P, B, b, lo, hi, [&](I pid, M real, const LanePrims<Arch>& prim, int key) {
+        simd::Candidate<Arch> c;
+        const M hit = Method::template test<Cull, Arch>(real, this->rd, prim, key, c);
+        if (simd::none(hit)) return false;
+        // facing by the culling rule itself: a front face is what the culled test keeps
+        M front = hit;
+        if constexpr (!Cull) {
+          simd::Candidate<Arch> culled;
+          front = Method::template test<true, Arch>(hit, this->rd, prim, key, culled);
+        }
+        emit(pid, hit, front, c);
+        return false;
+      });
     });
     return false;
   }

@@ -78,21 +78,27 @@ void finish_packet(const Prepared& P, SpillOnce<Method, Arch>& spill, Best<Arch>
 }
 
 // One packet against the primitives [first, last): closest hit (the Best per lane) or any hit.
-template <class Method, bool Cull, bool AnyHit, class Arch>
-Best<Arch> trace_packet(const Prepared& P, std::size_t first, std::size_t last, const simd::RayLanes<Arch>& lanes_in,
-                        typename lanes<Arch>::M valid, int key, typename lanes<Arch>::M& any) {
+template <class Method, bool AnyHit, class Arch>
+Best<Arch> trace_packet(bool cull, const Prepared& P, std::size_t first, std::size_t last,
+                        const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid, int key,
+                        typename lanes<Arch>::M& any) {
   using M = typename lanes<Arch>::M;
   const auto rd = Method::prepare(lanes_in, key);
   Best<Arch> best;
   if constexpr (AnyHit) {
     M todo = valid;
-    for (std::size_t p = first; p < last && simd::any(todo); ++p) todo = unhit_step<Method, Cull, Arch>(P, p, rd, todo);
+    with_cull(cull, [&]<bool Cull>() {
+      for (std::size_t p = first; p < last && simd::any(todo); ++p)
+        todo = unhit_step<Method, Cull, Arch>(P, p, rd, todo);
+    });
     any = simd::and_not(valid, todo);
   } else {
     SpillOnce<Method, Arch> spill{lanes_in};
     // a packet whose lanes are all invalid, or all outside automatic's soup box, skips the loop
     if (simd::none(valid)) last = first;
-    for (std::size_t p = first; p < last; ++p) closest_step<Method, Cull, true, Arch>(P, p, rd, valid, best, spill);
+    with_cull(cull, [&]<bool Cull>() {
+      for (std::size_t p = first; p < last; ++p) closest_step<Method, Cull, true, Arch>(P, p, rd, valid, best, spill);
+    });
     finish_packet<Method, Arch>(P, spill, best);
   }
   // a copy, not the named return: that would be the caller's object, whose address goes to
@@ -262,12 +268,12 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
 
 // Model::soup: every packet against the primitives [first, last). (automatic's soup,
 // with its box test, is run_soup_packets in scene_drivers.hpp.)
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Method, bool AnyHit, class Arch>
 void soup_packets(const Job& job) {
   run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid,
                                                 int key, typename lanes<Arch>::M& any, auto&&, std::size_t,
                                                 bool&) {
-    return trace_packet<Method, Cull, AnyHit, Arch>(*job.prims, job.first, job.last, lanes_in, valid, key, any);
+    return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key, any);
   });
 }
 

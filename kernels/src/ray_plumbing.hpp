@@ -57,6 +57,15 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
   return -1;
 }
 
+// body.template operator()<Cull>() for the query's culling. The drivers are compiled once
+// for both values and branch here, around their innermost loops over primitives: compiled
+// once per value, they were almost half of the kernels' compile time. (A branch per test
+// instead cost the exact polygons 24% more instructions on miss-heavy rays.)
+template <class Body>
+inline decltype(auto) with_cull(bool cull, Body&& body) {
+  return cull ? body.template operator()<true>() : body.template operator()<false>();
+}
+
 // (non-template helpers have internal linkage: see simd/lanes.hpp)
 namespace {
 

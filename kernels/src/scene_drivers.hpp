@@ -186,15 +186,14 @@ void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M 
 // a packet with no ray left writes its misses by packet stores, and the rest go one at a
 // time through trace(i, tracer). Miss-heavy rays then cost a box test per packet, not
 // each its own set-up.
-template <class Method, bool Cull, bool AnyHit, class Arch, class Trace>
+template <class Method, bool AnyHit, class Arch, class Trace>
 void scene_box_packets(const Job& job, Trace&& trace) {
   using M = typename lanes<Arch>::M;
   run_ray_packets<Method, AnyHit, Arch>(
       job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M&, auto&& ids, std::size_t m, bool& wrote) {
         if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
         if (simd::any(valid)) {
-          trace_lanes_alone<BlockTracer<Method, Cull, AnyHit, Arch>, Arch>(job, *job.spatial, valid, ids(), m, key,
-                                                                          trace);
+          trace_lanes_alone<BlockTracer<Method, AnyHit, Arch>, Arch>(job, *job.spatial, valid, ids(), m, key, trace);
           wrote = true;
         }
         return Best<Arch>{};  // no ray can hit: every lane's miss
@@ -219,15 +218,15 @@ void scene_box_packets(const Job& job, Trace&& trace) {
 inline constexpr std::size_t ray_own_cost = 3;
 inline constexpr std::size_t packet_max_blocks = 16;
 
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Method, bool AnyHit, class Arch>
 void run_block_packets(const Job& job) {
   using M = typename lanes<Arch>::M;
-  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  using Tracer = BlockTracer<Method, AnyHit, Arch>;
   const Blocks& S = *job.spatial;
   const Prepared& P = *job.prims;
   const std::size_t n = S.blocks.size();
   const auto box_list = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job, i, tracer); };
-  if (n > packet_max_blocks) return scene_box_packets<Method, Cull, AnyHit, Arch>(job, box_list);
+  if (n > packet_max_blocks) return scene_box_packets<Method, AnyHit, Arch>(job, box_list);
   M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
   const auto box_of = [&](std::size_t b, float (&lo)[3], float (&hi)[3]) {
     for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
@@ -278,7 +277,9 @@ void run_block_packets(const Job& job) {
         const M tried = reached[b] & todo;
         if (simd::none(tried)) continue;
         M left = tried;
-        prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
+        with_cull(job.cull, [&]<bool Cull>() {
+          prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
+        });
         todo = simd::and_not(todo, simd::and_not(tried, left));
         if (simd::none(todo)) break;
       } else {
@@ -293,9 +294,11 @@ void run_block_packets(const Job& job) {
             if (simd::none(in)) continue;
           }
         }
-        prims_of(b, [&](std::size_t p) {
-          closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
-          return true;
+        with_cull(job.cull, [&]<bool Cull>() {
+          prims_of(b, [&](std::size_t p) {
+            closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
+            return true;
+          });
         });
       }
     }
@@ -351,10 +354,10 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
 }
 
 // Ray packets: the scene's box per packet, then Embree ray by ray.
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Method, bool AnyHit, class Arch>
 POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
-  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
-  scene_box_packets<Method, Cull, AnyHit, Arch>(
+  using Tracer = BlockTracer<Method, AnyHit, Arch>;
+  scene_box_packets<Method, AnyHit, Arch>(
       job, [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_embree<Arch>(job, i, tracer); });
 }
 
@@ -366,11 +369,11 @@ POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
 // ray, against one test per primitive. Miss-heavy incoherent rays, where one lane in a
 // packet may reach the box, then stop paying for the other fifteen. Both layouts give the
 // same bits, so the answers are the soup's.
-template <class Method, bool Cull, bool AnyHit, class Arch>
+template <class Method, bool AnyHit, class Arch>
 void run_soup_packets(const Job& job) {
-  if (!job.scene_box) return soup_packets<Method, Cull, AnyHit, Arch>(job);  // Model::soup: brute force
+  if (!job.scene_box) return soup_packets<Method, AnyHit, Arch>(job);  // Model::soup: brute force
   using M = typename lanes<Arch>::M;
-  using Tracer = BlockTracer<Method, Cull, AnyHit, Arch>;
+  using Tracer = BlockTracer<Method, AnyHit, Arch>;
   const Blocks& B = job.prims->blocks();
   const std::size_t alone_cost = B.blocks.size() * block_lanes / lanes<Arch>::width + ray_own_cost;
   const std::size_t packet_cost = job.last - job.first;
@@ -379,7 +382,8 @@ void run_soup_packets(const Job& job) {
         valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
         const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
         if (reach * alone_cost >= packet_cost)
-          return trace_packet<Method, Cull, AnyHit, Arch>(*job.prims, job.first, job.last, lanes_in, valid, key, any);
+          return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key,
+                                                    any);
         if (reach) {
           trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, [&](std::size_t, LazyTracer<Tracer>& tracer) {
             for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
@@ -403,21 +407,18 @@ void run_model(const Job& job) {
   }
 }
 
+// (culling is a run-time choice, around the loops over primitives: with_cull)
 template <class Method, class Arch>
 void run_method(const Job& job) {
-  const auto pick = [&]<bool Cull>() {
-    if (job.sink) return run_model<Arch, HitCollector<Method, Cull, Arch>>(job);
-    const auto closest_or_any = [&]<bool AnyHit>() {
-      if (!job.prim_lanes && job.model == SceneModel::soup) return run_soup_packets<Method, Cull, AnyHit, Arch>(job);
-      if (!job.prim_lanes && job.model == SceneModel::blocks) return run_block_packets<Method, Cull, AnyHit, Arch>(job);
-      if (!job.prim_lanes && job.model == SceneModel::embree) return run_embree_packets<Method, Cull, AnyHit, Arch>(job);
-      run_model<Arch, BlockTracer<Method, Cull, AnyHit, Arch>>(job);
-    };
-    if (job.any_hit) closest_or_any.template operator()<true>();
-    else closest_or_any.template operator()<false>();
+  if (job.sink) return run_model<Arch, HitCollector<Method, Arch>>(job);
+  const auto closest_or_any = [&]<bool AnyHit>() {
+    if (!job.prim_lanes && job.model == SceneModel::soup) return run_soup_packets<Method, AnyHit, Arch>(job);
+    if (!job.prim_lanes && job.model == SceneModel::blocks) return run_block_packets<Method, AnyHit, Arch>(job);
+    if (!job.prim_lanes && job.model == SceneModel::embree) return run_embree_packets<Method, AnyHit, Arch>(job);
+    run_model<Arch, BlockTracer<Method, AnyHit, Arch>>(job);
   };
-  if (job.cull) pick.template operator()<true>();
-  else pick.template operator()<false>();
+  if (job.any_hit) closest_or_any.template operator()<true>();
+  else closest_or_any.template operator()<false>();
 }
 
 }  // namespace polyhit::detail

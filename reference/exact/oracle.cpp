@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <sstream>
 
 namespace polyhit::exact {
@@ -353,8 +354,15 @@ PerturbedWinding perturbed_winding(const Polygon& poly, const V3& o, const V3& d
 }
 }  // namespace
 
-RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull, Ties ties) {
-  if (!ray_valid(ray)) return RayResult{false, {}, -1, false};
+namespace {
+// The results under each rule of `rules` (out[i] for rules[i]): the windings, t and the
+// margin do not depend on the rule, so one pass serves every rule (the fuzz judges both).
+void trace_polygons_under(const std::vector<Polygon>& polys, const Ray& ray, std::span<const FillRule> rules,
+                          bool cull, Ties ties, std::span<RayResult> out) {
+  if (!ray_valid(ray)) {
+    for (RayResult& r : out) r = RayResult{false, {}, -1, false};
+    return;
+  }
   const V3 o = vec(ray.o), d = vec(ray.d);
   // a 2D frame orthogonal to d (exact, not normalised): e1 = d x axis, e2 = d x e1
   const V3 axis = std::abs(ray.d.x) <= std::abs(ray.d.y) && std::abs(ray.d.x) <= std::abs(ray.d.z)
@@ -362,7 +370,10 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
                       : (std::abs(ray.d.y) <= std::abs(ray.d.z) ? V3(0, 1, 0) : V3(0, 0, 1));
   const V3 e1 = CGAL::cross_product(d, axis), e2 = CGAL::cross_product(d, e1);
   const FastFrame frame = fast_frame(ray, axis);
-  std::vector<Candidate> found;
+  std::vector<std::vector<Candidate>> found(rules.size());
+  const auto counts = [](FillRule rule, int winding) {
+    return rule == FillRule::nonzero ? winding != 0 : (winding % 2) != 0;
+  };
   double margin = std::numeric_limits<double>::infinity();
   for (std::uint32_t p = 0; p < polys.size(); ++p) {
     const Polygon& poly = polys[p];
@@ -376,10 +387,12 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
     if (!in_range(t, ray, at_end)) continue;
     if (ties == Ties::perturb) {
       const PerturbedWinding w = perturbed_winding(poly, o, d, ray);
-      if (!(rule == FillRule::nonzero ? w.winding != 0 : (w.winding % 2) != 0)) continue;
-      Hit h{p, Where::inside, w.winding, to_float(t), w.u, w.v, at_end, CGAL::is_negative(nd)};
-      h.fan = std::uint32_t(w.fan);
-      found.push_back({h, t});
+      for (std::size_t k = 0; k < rules.size(); ++k) {
+        if (!counts(rules[k], w.winding)) continue;
+        Hit h{p, Where::inside, w.winding, to_float(t), w.u, w.v, at_end, CGAL::is_negative(nd)};
+        h.fan = std::uint32_t(w.fan);
+        found[k].push_back({h, t});
+      }
       continue;
     }
     int winding = 0;
@@ -413,17 +426,34 @@ RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, Fill
         }
       }
     }
-    const bool inside = rule == FillRule::nonzero ? winding != 0 : (winding % 2) != 0;
-    if (!boundary && !inside) continue;
-    Hit h{p, boundary ? Where::edge : Where::inside, boundary ? 0 : winding, to_float(t), 0, 0, at_end,
-          CGAL::is_negative(nd)};
-    found.push_back({h, t});
+    for (std::size_t k = 0; k < rules.size(); ++k) {
+      if (!boundary && !counts(rules[k], winding)) continue;
+      Hit h{p, boundary ? Where::edge : Where::inside, boundary ? 0 : winding, to_float(t), 0, 0, at_end,
+            CGAL::is_negative(nd)};
+      found[k].push_back({h, t});
+    }
   }
-  RayResult result = finish(found);
-  result.margin = margin;
-  if (ties == Ties::perturb) result.closest_is_tie = false;
-  return result;
+  for (std::size_t k = 0; k < rules.size(); ++k) {
+    out[k] = finish(found[k]);
+    out[k].margin = margin;
+    if (ties == Ties::perturb) out[k].closest_is_tie = false;
+  }
 }
+}  // namespace
+
+RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull, Ties ties) {
+  RayResult r;
+  trace_polygons_under(polys, ray, {&rule, 1}, cull, ties, {&r, 1});
+  return r;
+}
+
+std::array<RayResult, 2> trace_polygons_both_rules(const std::vector<Polygon>& polys, const Ray& ray, bool cull) {
+  constexpr FillRule rules[2] = {FillRule::nonzero, FillRule::even_odd};
+  std::array<RayResult, 2> r;
+  trace_polygons_under(polys, ray, rules, cull, Ties::flag, r);
+  return r;
+}
+
 
 std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray) {
   std::ostringstream s;

@@ -85,6 +85,9 @@ struct Polygon {
 // triangles' perturbed sides, and u, v are those of the first fan triangle it crosses.
 RayResult trace_polygons(const std::vector<Polygon>& polys, const Ray& ray, FillRule rule, bool cull = false,
                          Ties ties = Ties::flag);
+// The same (flagged ties) under nonzero, then even_odd, in one pass.
+std::array<RayResult, 2> trace_polygons_both_rules(const std::vector<Polygon>& polys, const Ray& ray,
+                                                   bool cull = false);
 
 // The oracle's view of one ray against one triangle, for --replay diagnoses.
 std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray);

@@ -1,6 +1,7 @@
 #include "judging.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdio>
 
@@ -127,27 +128,38 @@ std::vector<int> claims(const scenes::Mesh& m, const TestRef& t, const RayView& 
 
 namespace {
 
-template <class Trace>
-std::vector<Truth> judge_rays(std::size_t n, unsigned threads, Trace&& trace) {
-  std::vector<Truth> out(n);
+Truth truth_of(const exact::RayResult& r) {
+  Truth t{r.valid, r.closest >= 0, r.closest_is_tie, !r.valid || (r.margin >= 1e-4 && r.t_gap >= 1e-4),
+          no_hit, 0, 0, 0, 0, 0};
+  // per point (t value): one sheet, or as many as contain it strictly inside (a flat fold)
+  for (std::size_t h = 0, inside = 0; h < r.hits.size(); ++h) {
+    inside += r.hits[h].where == exact::Where::inside;
+    if (h + 1 == r.hits.size() || r.hits[h + 1].t != r.hits[h].t) t.crossings += int(std::max<std::size_t>(1, inside)), inside = 0;
+  }
+  if (t.hit) {
+    const exact::Hit& h = r.hits[static_cast<std::size_t>(r.closest)];
+    t.prim = h.prim, t.t = h.t, t.u = h.u, t.v = h.v, t.winding = h.winding;
+  }
+  return t;
+}
+
+// K judgings of every ray in one pass: trace(i) gives ray i's K results, out[k][i] their truths.
+template <std::size_t K, class Trace>
+std::array<std::vector<Truth>, K> judge_rays_each(std::size_t n, unsigned threads, Trace&& trace) {
+  std::array<std::vector<Truth>, K> out;
+  for (auto& o : out) o.resize(n);
   parallel(n, threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
-      const exact::RayResult r = trace(i);
-      Truth t{r.valid, r.closest >= 0, r.closest_is_tie, !r.valid || (r.margin >= 1e-4 && r.t_gap >= 1e-4),
-              no_hit, 0, 0, 0, 0, 0};
-      // per point (t value): one sheet, or as many as contain it strictly inside (a flat fold)
-      for (std::size_t h = 0, inside = 0; h < r.hits.size(); ++h) {
-        inside += r.hits[h].where == exact::Where::inside;
-        if (h + 1 == r.hits.size() || r.hits[h + 1].t != r.hits[h].t) t.crossings += int(std::max<std::size_t>(1, inside)), inside = 0;
-      }
-      if (t.hit) {
-        const exact::Hit& h = r.hits[static_cast<std::size_t>(r.closest)];
-        t.prim = h.prim, t.t = h.t, t.u = h.u, t.v = h.v, t.winding = h.winding;
-      }
-      out[i] = t;
+      const std::array<exact::RayResult, K> r = trace(i);
+      for (std::size_t k = 0; k < K; ++k) out[k][i] = truth_of(r[k]);
     }
   });
   return out;
+}
+
+template <class Trace>
+std::vector<Truth> judge_rays(std::size_t n, unsigned threads, Trace&& trace) {
+  return std::move(judge_rays_each<1>(n, threads, [&](std::size_t i) { return std::array{trace(i)}; })[0]);
 }
 
 }  // namespace
@@ -177,9 +189,9 @@ Oracle judge(const scenes::Mesh& m, const scenes::RaySet& rays, const AnySoup& s
   }
   std::vector<exact::Polygon> polys;
   for (std::size_t f = 0; f < m.faces(); ++f) polys.push_back({m.face(f), soup.poly->normal(f), soup.poly->plane_point(f)});
-  for (const exact::FillRule rule : {exact::FillRule::nonzero, exact::FillRule::even_odd})
-    (rule == exact::FillRule::nonzero ? o.nonzero : o.even_odd) = judge_rays(
-        rays.size(), threads, [&](std::size_t i) { return exact::trace_polygons(polys, exact_ray(i), rule); });
+  auto [nonzero, even_odd] = judge_rays_each<2>(
+      rays.size(), threads, [&](std::size_t i) { return exact::trace_polygons_both_rules(polys, exact_ray(i)); });
+  o.nonzero = std::move(nonzero), o.even_odd = std::move(even_odd);
   // the exact test's nonzero rule under its tie rule, which also gives u and v: where the
   // line meets no polygon's closed region in range (no hit, no tie), it is a miss there too
   o.perturbed = judge_rays(rays.size(), threads, [&](std::size_t i) {

@@ -52,13 +52,18 @@ def merged_tables(directory):
             if os.path.exists(path):
                 with open(path) as f:
                     runs[mode, wl] = json.load(f)
-    commits = {}
+    # the commit of each workload's JSON: its last line in runs.log (a re-run replaces it)
+    commit_of = {}
     log = os.path.join(directory, "runs.log")
     if os.path.exists(log):
         with open(log) as f:
             for line in f:
                 c, mode, wl = line.split()[:3]
-                commits.setdefault(mode, set()).add(c)
+                commit_of[mode, wl] = c
+    commits = {}
+    for (mode, wl), c in commit_of.items():
+        if (mode, wl) in runs:
+            commits.setdefault(mode, set()).add(c)
     lines = []
     for wl in WORKLOADS:
         done = [m for m in MODES if (m, wl) in runs]

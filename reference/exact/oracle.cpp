@@ -352,9 +352,7 @@ PerturbedWinding perturbed_winding(const Polygon& poly, const V3& o, const V3& d
   }
   return out;
 }
-}  // namespace
 
-namespace {
 // The results under each rule of `rules` (out[i] for rules[i]): the windings, t and the
 // margin do not depend on the rule, so one pass serves every rule (the fuzz judges both).
 void trace_polygons_under(const std::vector<Polygon>& polys, const Ray& ray, std::span<const FillRule> rules,
@@ -374,6 +372,15 @@ void trace_polygons_under(const std::vector<Polygon>& polys, const Ray& ray, std
   const auto counts = [](FillRule rule, int winding) {
     return rule == FillRule::nonzero ? winding != 0 : (winding % 2) != 0;
   };
+  // a polygon's record, made once (make()), in the list of every rule that counts it
+  const auto add = [&](int winding, bool boundary, auto&& make) {
+    std::optional<Candidate> c;
+    for (std::size_t k = 0; k < rules.size(); ++k) {
+      if (!boundary && !counts(rules[k], winding)) continue;
+      if (!c) c = make();
+      found[k].push_back(*c);
+    }
+  };
   double margin = std::numeric_limits<double>::infinity();
   for (std::uint32_t p = 0; p < polys.size(); ++p) {
     const Polygon& poly = polys[p];
@@ -387,12 +394,11 @@ void trace_polygons_under(const std::vector<Polygon>& polys, const Ray& ray, std
     if (!in_range(t, ray, at_end)) continue;
     if (ties == Ties::perturb) {
       const PerturbedWinding w = perturbed_winding(poly, o, d, ray);
-      for (std::size_t k = 0; k < rules.size(); ++k) {
-        if (!counts(rules[k], w.winding)) continue;
+      add(w.winding, false, [&] {
         Hit h{p, Where::inside, w.winding, to_float(t), w.u, w.v, at_end, CGAL::is_negative(nd)};
         h.fan = std::uint32_t(w.fan);
-        found[k].push_back({h, t});
-      }
+        return Candidate{h, t};
+      });
       continue;
     }
     int winding = 0;
@@ -426,12 +432,11 @@ void trace_polygons_under(const std::vector<Polygon>& polys, const Ray& ray, std
         }
       }
     }
-    for (std::size_t k = 0; k < rules.size(); ++k) {
-      if (!boundary && !counts(rules[k], winding)) continue;
-      Hit h{p, boundary ? Where::edge : Where::inside, boundary ? 0 : winding, to_float(t), 0, 0, at_end,
-            CGAL::is_negative(nd)};
-      found[k].push_back({h, t});
-    }
+    add(winding, boundary, [&] {
+      return Candidate{Hit{p, boundary ? Where::edge : Where::inside, boundary ? 0 : winding, to_float(t), 0, 0,
+                           at_end, CGAL::is_negative(nd)},
+                       t};
+    });
   }
   for (std::size_t k = 0; k < rules.size(); ++k) {
     out[k] = finish(found[k]);
@@ -453,7 +458,6 @@ std::array<RayResult, 2> trace_polygons_both_rules(const std::vector<Polygon>& p
   trace_polygons_under(polys, ray, rules, cull, Ties::flag, r);
   return r;
 }
-
 
 std::string describe_triangle(const std::array<Vec3, 3>& tri, const Ray& ray) {
   std::ostringstream s;

@@ -94,6 +94,15 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
 }
 }  // namespace
 
+// The same for a method that refines a packet's hits from the lanes (Method::refine_packet):
+// no fan, and a miss keeps t = inf, U = V = 0 (the initial Best).
+template <class Method, class Arch>
+[[gnu::noinline]] Best<Arch> finish_exact_packet(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch> best) {
+  Method::template refine_packet<Arch>(rays, best.prim, P.head.data(), P.head.size(), std::size_t(P.head_floats),
+                                       best.t, best.U, best.V);
+  return best;
+}
+
 // The exact t, u, v and fan of each lane's closest hit (u = v = 0 on a miss, as for the others).
 template <class Method, class Arch>
 [[gnu::noinline]] Best<Arch> finish_exact(const Prepared& P, const simd::SpilledRays<Arch>& ray, Best<Arch> best) {

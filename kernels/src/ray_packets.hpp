@@ -47,6 +47,7 @@ void closest_step(const Prepared& P, std::size_t p, const RayData& rd, typename 
   const I pid(static_cast<std::int32_t>(p));
   M closer;
   if constexpr (exact_order<Method>) {
+    if (simd::none(hit)) return;
     closer = exact_closer<Method, Arch>(hit, c, pid, best, P, [&](std::size_t j) { return spill.get()[j]; });
   } else if constexpr (InOrder) {
     closer = hit & (c.t < best.t);
@@ -68,7 +69,9 @@ typename lanes<Arch>::M unhit_step(const Prepared& P, std::size_t p, const RayDa
 // store it at every step.)
 template <class Method, class Arch>
 void finish_packet(const Prepared& P, SpillOnce<Method, Arch>& spill, Best<Arch>& best) {
-  if constexpr (exact_order<Method>) {
+  if constexpr (requires { &Method::template refine_packet<Arch>; }) {
+    best = finish_exact_packet<Method, Arch>(P, spill.rays, best);
+  } else if constexpr (exact_order<Method>) {
     best = finish_exact<Method, Arch>(P, spill.get(), best);
   } else {
     // one division per ray for u and v (0/1 on a miss)

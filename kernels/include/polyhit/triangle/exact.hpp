@@ -230,11 +230,12 @@ struct Exact {
   static int order_t(const exact_lane::Ray& ray, const simd::PrimRecord& a, const simd::PrimRecord& b);
   static void refine(const exact_lane::Ray& ray, const simd::PrimRecord& prim, float& t, float& u, float& v,
                      std::uint32_t& fan);
-  // A packet's final hits at once (lanes with a null record have none; fan stays 0).
+  // A packet's final hits at once (exact_refine.hpp; lanes with prim < 0 have none).
   template <class Arch>
-  static void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRecord* const* prims, float* t,
-                           float* u, float* v, std::int32_t* /*fan*/) {
-    triangle::refine_lanes<Arch>(n, rays, prims, t, u, v);
+  static void refine_packet(const simd::RayLanes<Arch>& rays, typename simd::lanes<Arch>::I prim, const float* head,
+                            std::size_t head_floats, std::size_t stride, typename simd::lanes<Arch>::F& t,
+                            typename simd::lanes<Arch>::F& u, typename simd::lanes<Arch>::F& v) {
+    triangle::refine_packet<Arch>(rays, prim, head, head_floats, stride, t, u, v);
   }
 };
 

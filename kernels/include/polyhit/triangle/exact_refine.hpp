@@ -83,16 +83,43 @@ struct DivisorLanes {
 };
 }  // namespace
 
-// Lanes i < n with prims[i] non-null: the triangle prims[i]->head[0..8] hit by rays[i].
+// The final hits of a packet of rays at once: lane j with prim[j] >= 0 hit the triangle
+// whose fields (Exact::Field, the vertices first) start at head + prim[j] * stride, and its
+// t, u, v become the correctly rounded ones; the other lanes keep theirs. The vertices are
+// gathered and the lanes widened to doubles in SIMD. (head_floats: the floats at head; the
+// gathers' 32-bit indices must reach them all, else lane by lane.)
 template <class Arch>
-void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRecord* const* prims, float* t, float* u,
-                  float* v) {
+void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I prim, const float* head,
+                   std::size_t head_floats, std::size_t stride, typename simd::lanes<Arch>::F& t,
+                   typename simd::lanes<Arch>::F& u, typename simd::lanes<Arch>::F& v) {
   if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (prims[i]) exact_lane::refine(rays[i], prims[i]->head, t[i], u[i], v[i]);
+    if (prim >= 0)
+      exact_lane::refine({{r.o[0], r.o[1], r.o[2]}, {r.d[0], r.d[1], r.d[2]}, r.tnear, r.tfar},
+                         head + std::size_t(prim) * stride, t, u, v);
   } else {
+    using F = typename simd::lanes<Arch>::F;
+    using I = typename simd::lanes<Arch>::I;
     using D = xsimd::batch<double, Arch>;
-    constexpr std::size_t L = D::size;
+    constexpr std::size_t W = simd::lanes<Arch>::width, L = D::size;
+    const auto has = xsimd::bool_cast(prim >= I(0));
+    const std::uint32_t has_bits = simd::lane_bits<Arch>(has);
+    if (!has_bits) return;
+    // rows: o (0..2), d (3..5), v0, v1, v2 (6..14), tnear, tfar, lane by lane; a lane without a hit
+    // reads triangle 0, and is never taken
+    alignas(64) float rows[17][W];
+    alignas(64) std::int32_t at[W];
+    simd::store_int_lanes<Arch>(at, prim);
+    for (int k = 0; k < 3; ++k) r.o[k].store_aligned(rows[k]), r.d[k].store_aligned(rows[3 + k]);
+    r.tnear.store_aligned(rows[15]), r.tfar.store_aligned(rows[16]);
+    if (head_floats <= std::size_t(std::numeric_limits<std::int32_t>::max())) {
+      const I index = xsimd::select(xsimd::bool_cast(has), prim, I(0)) * I(static_cast<std::int32_t>(stride));
+      for (int f = 0; f < 9; ++f) F::gather(head + f, index).store_aligned(rows[6 + f]);
+    } else {
+      for (std::size_t j = 0; j < W; ++j)
+        for (int f = 0; f < 9; ++f) rows[6 + f][j] = head[(has_bits >> j & 1u ? std::size_t(at[j]) : 0) * stride + f];
+    }
+    alignas(64) float out[3][W];
+    simd::store_lanes<Arch>(out[0], t), simd::store_lanes<Arch>(out[1], u), simd::store_lanes<Arch>(out[2], v);
     constexpr double eps = 0x1p-53, det_bound = (7 + 56 * eps) * eps;
     const auto det3 = [](const D (&x)[3], const D (&y)[3], const D (&z)[3]) {
       return x[0] * (y[1] * z[2] - y[2] * z[1]) + x[1] * (y[2] * z[0] - y[0] * z[2]) + x[2] * (y[0] * z[1] - y[1] * z[0]);
@@ -102,63 +129,51 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
       return abs(x[0]) * (abs(y[1] * z[2]) + abs(y[2] * z[1])) + abs(x[1]) * (abs(y[2] * z[0]) + abs(y[0] * z[2])) +
              abs(x[2]) * (abs(y[0] * z[1]) + abs(y[1] * z[0]));
     };
-    // Up to 16 lanes at a time, all filled before any is loaded: the loads of a batch wait
-    // for its scalar stores to reach the cache, and the later batches' stores overlap that.
-    constexpr std::size_t chunk = 16, batches = (chunk + L - 1) / L;
-    for (std::size_t c = 0; c < n; c += chunk) {
-      // lane j of batch q: o (0..2), d (3..5), v0, v1, v2 (6..14); zeros where there is no hit
-      alignas(64) double in_all[batches][15][L];
-      bool some[batches] = {};
-      for (std::size_t i = c; i < n && i < c + chunk; ++i) some[(i - c) / L] |= prims[i] != nullptr;
-      for (std::size_t i = c; i < c + batches * L; ++i) {
-        const std::size_t q = (i - c) / L, j = (i - c) % L;
-        if (!some[q]) continue;
-        if (i >= n || !prims[i]) {
-          for (int f = 0; f < 15; ++f) in_all[q][f][j] = 0.0;
-          continue;
-        }
-        for (int k = 0; k < 3; ++k) in_all[q][k][j] = rays[i].o[k], in_all[q][3 + k][j] = rays[i].d[k];
-        for (int f = 0; f < 9; ++f) in_all[q][6 + f][j] = prims[i]->head[f];
+    for (std::size_t h = 0; h < W; h += L) {
+      const std::uint32_t lanes_here = has_bits >> h & ((1u << L) - 1u);
+      if (!lanes_here) continue;
+      // lanes h .. h + L - 1 of a row, widened (exactly) to doubles
+      const auto row = [&](int f) {
+        alignas(64) double x[L];
+        for (std::size_t j = 0; j < L; ++j) x[j] = double(rows[f][h + j]);
+        return D::load_aligned(x);
+      };
+      D o[3], d[3], a[3][3], e1[3], e2[3];
+      for (int k = 0; k < 3; ++k) {
+        o[k] = row(k), d[k] = row(3 + k);
+        const D v0 = row(6 + k), v1 = row(9 + k), v2 = row(12 + k);
+        a[0][k] = v0 - o[k], a[1][k] = v1 - o[k], a[2][k] = v2 - o[k];
+        e1[k] = v1 - v0, e2[k] = v2 - v0;
       }
-      for (std::size_t b = c; b < n && b < c + chunk; b += L) {
-        if (!some[(b - c) / L]) continue;  // no hit in these lanes
-        const auto& in = in_all[(b - c) / L];
-        D o[3], d[3], a[3][3], e1[3], e2[3];
-        for (int k = 0; k < 3; ++k) {
-          o[k] = D::load_aligned(in[k]), d[k] = D::load_aligned(in[3 + k]);
-          const D v0 = D::load_aligned(in[6 + k]), v1 = D::load_aligned(in[9 + k]), v2 = D::load_aligned(in[12 + k]);
-          a[0][k] = v0 - o[k], a[1][k] = v1 - o[k], a[2][k] = v2 - o[k];
-          e1[k] = v1 - v0, e2[k] = v2 - v0;
-        }
-        // refine's Frame (s[0], s[2], T, den) and Bounds
-        const D s0 = det3(a[0], a[1], d), s2 = det3(a[2], a[0], d), T = det3(e1, e2, a[0]), den = det3(e1, e2, d);
-        const D s0_err = D(det_bound) * permanent3(a[0], a[1], d), s2_err = D(det_bound) * permanent3(a[2], a[0], d);
-        const D T_err = D(det_bound) * permanent3(e1, e2, a[0]), den_err = D(det_bound) * permanent3(e1, e2, d);
-        // each quotient and its bound; `sure` gathers the lanes certain in SIMD
-        const DivisorLanes<Arch> by(den, den_err);
-        const std::uint32_t ok_bits = by.ok;
-        std::uint32_t sure = ok_bits;
-        const auto quotient = [&](D num, D num_err, double (&q)[L], double (&err)[L]) {
-          const auto [x, e] = by(num, num_err);
-          x.store_aligned(q), e.store_aligned(err);
-          sure &= certain_lanes<Arch>(x, e);
-        };
-        alignas(64) double qt[L], et[L], qu[L], eu[L], qv[L], ev[L];
-        quotient(T, T_err, qt, et), quotient(s2, s2_err, qu, eu), quotient(s0, s0_err, qv, ev);
-        for (std::size_t j = 0; j < L && b + j < n; ++j) {
-          const std::size_t i = b + j;
-          if (!prims[i]) continue;
-          if (sure >> j & 1u) {
-            t[i] = static_cast<float>(qt[j]), u[i] = static_cast<float>(qu[j]), v[i] = static_cast<float>(qv[j]);
-            continue;
-          }
-          if ((ok_bits >> j & 1u) && round_certified(qt[j], et[j], t[i]) && round_certified(qu[j], eu[j], u[i]) &&
-              round_certified(qv[j], ev[j], v[i]))
-            continue;
-          exact_lane::refine(rays[i], prims[i]->head, t[i], u[i], v[i]);
-        }
+      // refine's Frame (s[0], s[2], T, den) and Bounds, in its order of operations
+      const D s0 = det3(a[0], a[1], d), s2 = det3(a[2], a[0], d), T = det3(e1, e2, a[0]), den = det3(e1, e2, d);
+      const D s0_err = D(det_bound) * permanent3(a[0], a[1], d), s2_err = D(det_bound) * permanent3(a[2], a[0], d);
+      const D T_err = D(det_bound) * permanent3(e1, e2, a[0]), den_err = D(det_bound) * permanent3(e1, e2, d);
+      // each quotient and its bound; `sure` gathers the lanes certain in SIMD
+      const DivisorLanes<Arch> by(den, den_err);
+      std::uint32_t sure = by.ok;
+      alignas(64) double q[3][L], err[3][L];
+      const D nums[3] = {T, s2, s0}, errs[3] = {T_err, s2_err, s0_err};
+      for (int c = 0; c < 3; ++c) {
+        const auto [x, e] = by(nums[c], errs[c]);
+        x.store_aligned(q[c]), e.store_aligned(err[c]);
+        sure &= certain_lanes<Arch>(x, e);
+      }
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t j = 0; j < L; ++j)
+          if (lanes_here >> j & 1u) out[c][h + j] = static_cast<float>(q[c][j]);
+      // the rest: the scalar certificate, else refine itself (GMP where it must)
+      for (std::uint32_t rest = lanes_here & ~sure; rest; rest &= rest - 1) {
+        const std::size_t j = std::size_t(std::countr_zero(rest)), i = h + j;
+        if ((by.ok >> j & 1u) && round_certified(q[0][j], err[0][j], out[0][i]) &&
+            round_certified(q[1][j], err[1][j], out[1][i]) && round_certified(q[2][j], err[2][j], out[2][i]))
+          continue;
+        const simd::ScalarRay ray{{rows[0][i], rows[1][i], rows[2][i]}, {rows[3][i], rows[4][i], rows[5][i]},
+                                    rows[15][i], rows[16][i]};
+        exact_lane::refine(ray, head + std::size_t(at[i]) * stride, out[0][i], out[1][i], out[2][i]);
       }
     }
+    t = simd::load_lanes<Arch>(out[0]), u = simd::load_lanes<Arch>(out[1]), v = simd::load_lanes<Arch>(out[2]);
   }
 }
 

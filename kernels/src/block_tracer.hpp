@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "exact_ordering.hpp"
@@ -48,6 +49,62 @@ void for_each_lane_group(const Prepared& P, const Blocks& B, std::size_t b, std:
 }
 
 inline constexpr std::int32_t all_prims = std::numeric_limits<std::int32_t>::max();
+
+// The methods whose final hits are refined W at a time from lanes (Method::refine_packet).
+template <class Method, class Arch>
+inline constexpr bool refines_packets = requires { &Method::template refine_packet<Arch>; };
+
+// Final hits of rays traced one at a time, held until W are waiting and then refined
+// together in the lanes (refine_packet), not each in scalar code: a driver over rays
+// alone gives its tracers one (BlockTracer::queue), and the hits are written on flush.
+template <class Method, class Arch>
+class RefineQueue {
+ public:
+  static constexpr std::size_t W = lanes<Arch>::width;
+  explicit RefineQueue(const Job& job) : job_(job) {}
+  RefineQueue(const RefineQueue&) = delete;
+  RefineQueue& operator=(const RefineQueue&) = delete;
+
+  // Whether the job's rays are few enough for the gathers' 32-bit indices.
+  static bool fits(const Job& job) { return job.rays.count <= std::size_t(std::numeric_limits<std::int32_t>::max()); }
+
+  void push(std::size_t ray, std::int32_t prim, float t) {
+    ray_[n_] = static_cast<std::int32_t>(ray), prim_[n_] = prim, t_[n_] = t;
+    if (++n_ == W) flush();
+  }
+
+  // The waiting hits, refined and written (out of line: the drivers are flattened).
+  [[gnu::noinline]] void flush() {
+    if (!n_) return;
+    using F = typename lanes<Arch>::F;
+    using I = typename lanes<Arch>::I;
+    for (std::size_t j = n_; j < W; ++j) ray_[j] = ray_[0], prim_[j] = -1, t_[j] = simd::inf;
+    const RayView& r = job_.rays;
+    simd::RayLanes<Arch> rays;
+    const float* const fields[6] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z};
+    if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
+      for (int k = 0; k < 3; ++k) rays.o[k] = fields[k][ray_[0]], rays.d[k] = fields[3 + k][ray_[0]];
+    } else {
+      const I at = simd::load_int_lanes<Arch>(ray_);
+      for (int k = 0; k < 3; ++k) rays.o[k] = F::gather(fields[k], at), rays.d[k] = F::gather(fields[3 + k], at);
+    }
+    rays.tnear = rays.tfar = F(0.f);  // (not read: refinement reads the line only)
+    const Prepared& P = *job_.prims;
+    F t = simd::load_lanes<Arch>(t_), u(0.f), v(0.f);
+    Method::template refine_packet<Arch>(rays, simd::load_int_lanes<Arch>(prim_), P.head.data(), P.head.size(),
+                                         std::size_t(P.head_floats), t, u, v);
+    simd::LaneArray<Arch> ts(t), us(u), vs(v);
+    for (std::size_t j = 0; j < n_ && j < W; ++j)  // (n_ <= W; said, for GCC's -Wmaybe-uninitialized)
+      emit_hit<Method>(job_, std::size_t(ray_[j]), ts[j], us[j], vs[j], static_cast<std::uint32_t>(prim_[j]), 0u);
+    n_ = 0;
+  }
+
+ private:
+  const Job& job_;
+  std::size_t n_ = 0;
+  alignas(64) std::int32_t ray_[W], prim_[W];
+  alignas(64) float t_[W];
+};
 
 // The closest hit (or, with AnyHit, whether there is one) of one ray over the blocks it
 // is shown. Each of the drivers below is written over a Tracer: this one, or
@@ -95,6 +152,9 @@ struct BlockTracer : TracerBase<Method_, Arch> {
   static constexpr bool any_hit = AnyHit;
 
   Best<Arch> best;
+  // where the closest hit goes to be refined, if the driver keeps a queue (else at once)
+  using Queue = std::conditional_t<refines_packets<Method, Arch> && !AnyHit, RefineQueue<Method, Arch>, void>;
+  Queue* queue = nullptr;
   bool any = false;             // any hit: found one (the drivers then stop)
   float best_t = simd::inf;     // closest hit: the smallest t over the lanes (the drivers prune by it)
 
@@ -169,6 +229,8 @@ struct BlockTracer : TracerBase<Method_, Arch> {
         }
       }
       // some lane hit, so w < W
+      if constexpr (!std::is_void_v<Queue>)
+        if (queue) return queue->push(i, s.prim[w], s.t[w]);
       float t = s.t[w], u, v;
       std::int32_t fan = s.fan[w];
       this->finish(s.prim[w], t, s.U[w], s.V[w], s.den[w], u, v, fan);
@@ -188,13 +250,38 @@ void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
 
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
 
+// A driver's refine queue for its tracers, which trace rays one at a time:
+// with_refine_queue(job, body) runs body(queue), queue a Tracer::Queue* where the tracer
+// has one (null if the job's rays are too many for it; flushed at the end), else null.
+template <class Tracer, class Body>
+void with_refine_queue(const Job& job, Body&& body) {
+  if constexpr (requires { requires !std::is_void_v<typename Tracer::Queue>; }) {
+    using Queue = typename Tracer::Queue;
+    if (!Queue::fits(job)) return body(static_cast<Queue*>(nullptr));
+    Queue queue(job);
+    body(&queue);
+    queue.flush();
+  } else {
+    body(nullptr);
+  }
+}
+
+// tracer's queue, if it has one
+template <class Tracer, class Queue>
+void give_queue(Tracer& tracer, Queue queue) {
+  if constexpr (requires { tracer.queue = queue; }) tracer.queue = queue;
+}
+
 template <class Tracer>
 POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
   const Blocks& B = job.prims->blocks();
-  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-    Tracer tracer(job, B, i, key);
-    for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
-    tracer.write(job, i);
+  with_refine_queue<Tracer>(job, [&](auto queue) {
+    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+      Tracer tracer(job, B, i, key);
+      give_queue(tracer, queue);
+      for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
+      tracer.write(job, i);
+    });
   });
 }
 
@@ -204,12 +291,15 @@ template <class Tracer>
 POLYHIT_FLATTEN void run_leaf_lanes(const Job& job) {
   const Blocks& B = job.prims->index_blocks();
   const auto lo = static_cast<std::int32_t>(job.first), hi = static_cast<std::int32_t>(job.last);
-  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-    Tracer tracer(job, B, i, key);
-    // the blocks that hold [first, last); none for an empty range
-    for (std::size_t b = job.first / block_lanes; b * block_lanes < job.last && !tracer.any; ++b)
-      tracer.test_block(b, lo, hi);
-    tracer.write(job, i);
+  with_refine_queue<Tracer>(job, [&](auto queue) {
+    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+      Tracer tracer(job, B, i, key);
+      give_queue(tracer, queue);
+      // the blocks that hold [first, last); none for an empty range
+      for (std::size_t b = job.first / block_lanes; b * block_lanes < job.last && !tracer.any; ++b)
+        tracer.test_block(b, lo, hi);
+      tracer.write(job, i);
+    });
   });
 }
 

@@ -83,7 +83,8 @@ struct DivisorLanes {
 };
 }  // namespace
 
-// The final hits of a packet of rays at once: lane j with prim[j] >= 0 hit the triangle
+// The final hits of a packet of rays at once (r's o and d: refinement reads the line only,
+// never tnear or tfar): lane j with prim[j] >= 0 hit the triangle
 // whose fields (Exact::Field, the vertices first) start at head + prim[j] * stride, and its
 // t, u, v become the correctly rounded ones; the other lanes keep theirs. The vertices are
 // gathered and the lanes widened to doubles in SIMD. (head_floats: the floats at head; the
@@ -104,13 +105,12 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
     const auto has = xsimd::bool_cast(prim >= I(0));
     const std::uint32_t has_bits = simd::lane_bits<Arch>(has);
     if (!has_bits) return;
-    // rows: o (0..2), d (3..5), v0, v1, v2 (6..14), tnear, tfar, lane by lane; a lane without a hit
+    // rows: o (0..2), d (3..5), v0, v1, v2 (6..14), lane by lane; a lane without a hit
     // reads triangle 0, and is never taken
-    alignas(64) float rows[17][W];
+    alignas(64) float rows[15][W];
     alignas(64) std::int32_t at[W];
     simd::store_int_lanes<Arch>(at, prim);
     for (int k = 0; k < 3; ++k) r.o[k].store_aligned(rows[k]), r.d[k].store_aligned(rows[3 + k]);
-    r.tnear.store_aligned(rows[15]), r.tfar.store_aligned(rows[16]);
     if (head_floats <= std::size_t(std::numeric_limits<std::int32_t>::max())) {
       const I index = xsimd::select(xsimd::bool_cast(has), prim, I(0)) * I(static_cast<std::int32_t>(stride));
       for (int f = 0; f < 9; ++f) F::gather(head + f, index).store_aligned(rows[6 + f]);
@@ -168,8 +168,8 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
         if ((by.ok >> j & 1u) && round_certified(q[0][j], err[0][j], out[0][i]) &&
             round_certified(q[1][j], err[1][j], out[1][i]) && round_certified(q[2][j], err[2][j], out[2][i]))
           continue;
-        const simd::ScalarRay ray{{rows[0][i], rows[1][i], rows[2][i]}, {rows[3][i], rows[4][i], rows[5][i]},
-                                    rows[15][i], rows[16][i]};
+        const simd::ScalarRay ray{{rows[0][i], rows[1][i], rows[2][i]}, {rows[3][i], rows[4][i], rows[5][i]}, 0.f,
+                                    0.f};
         exact_lane::refine(ray, head + std::size_t(at[i]) * stride, out[0][i], out[1][i], out[2][i]);
       }
     }

@@ -86,7 +86,7 @@ class RefineQueue {
       for (int k = 0; k < 3; ++k) rays.o[k] = fields[k][ray_[0]], rays.d[k] = fields[3 + k][ray_[0]];
     } else {
       const I at = simd::load_int_lanes<Arch>(ray_);
-      for (int k = 0; k < 3; ++k) rays.o[k] = F::gather(fields[k], at), rays.d[k] = F::gather(fields[3 + k], at);
+      for (int k = 0; k < 3; ++k) rays.o[k] = simd::gather_lanes<Arch>(fields[k], at), rays.d[k] = simd::gather_lanes<Arch>(fields[3 + k], at);
     }
     rays.tnear = rays.tfar = F(0.f);  // (not read: refinement reads the line only)
     const Prepared& P = *job_.prims;

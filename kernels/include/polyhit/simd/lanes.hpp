@@ -155,6 +155,24 @@ inline void store_int_lanes(std::int32_t* p, typename lanes<Arch>::I x) {
   if constexpr (std::is_same_v<Arch, scalar_arch>) *p = x;
   else x.store_aligned(p);
 }
+
+// Lane j: base[index[j]]. By the intrinsics: xsimd 8.1's batch<float>::gather names its
+// kernel with two template arguments, which its AVX2 and AVX-512 overloads do not take,
+// so it always inserts lane by lane.
+template <class Arch>
+inline typename lanes<Arch>::F gather_lanes(const float* base, typename lanes<Arch>::I index) {
+  if constexpr (std::is_same_v<Arch, scalar_arch>) return base[index];
+  else if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)
+    return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xffff, index, base, 4);  // (GCC 12 warns on the unmasked form's undefined source)
+  else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) return _mm256_i32gather_ps(base, index, 4);
+  else {
+    alignas(64) std::int32_t at[lanes<Arch>::width];
+    alignas(64) float out[lanes<Arch>::width];
+    index.store_aligned(at);
+    for (std::size_t j = 0; j < lanes<Arch>::width; ++j) out[j] = base[at[j]];
+    return xsimd::batch<float, Arch>::load_aligned(out);
+  }
+}
 // Unaligned, for the caller's arrays.
 template <class Arch>
 inline typename lanes<Arch>::F load_unaligned_lanes(const float* p) {

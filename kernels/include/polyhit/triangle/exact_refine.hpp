@@ -98,7 +98,6 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
       exact_lane::refine({{r.o[0], r.o[1], r.o[2]}, {r.d[0], r.d[1], r.d[2]}, r.tnear, r.tfar},
                          head + std::size_t(prim) * stride, t, u, v);
   } else {
-    using F = typename simd::lanes<Arch>::F;
     using I = typename simd::lanes<Arch>::I;
     using D = xsimd::batch<double, Arch>;
     constexpr std::size_t W = simd::lanes<Arch>::width, L = D::size;
@@ -113,13 +112,12 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
     for (int k = 0; k < 3; ++k) r.o[k].store_aligned(rows[k]), r.d[k].store_aligned(rows[3 + k]);
     if (head_floats <= std::size_t(std::numeric_limits<std::int32_t>::max())) {
       const I index = xsimd::select(xsimd::bool_cast(has), prim, I(0)) * I(static_cast<std::int32_t>(stride));
-      for (int f = 0; f < 9; ++f) F::gather(head + f, index).store_aligned(rows[6 + f]);
+      for (int f = 0; f < 9; ++f) simd::gather_lanes<Arch>(head + f, index).store_aligned(rows[6 + f]);
     } else {
       for (std::size_t j = 0; j < W; ++j)
         for (int f = 0; f < 9; ++f) rows[6 + f][j] = head[(has_bits >> j & 1u ? std::size_t(at[j]) : 0) * stride + f];
     }
-    alignas(64) float out[3][W];
-    simd::store_lanes<Arch>(out[0], t), simd::store_lanes<Arch>(out[1], u), simd::store_lanes<Arch>(out[2], v);
+    alignas(64) float out[3][W] = {};  // (a half without a hit is never written)
     constexpr double eps = 0x1p-53, det_bound = (7 + 56 * eps) * eps;
     const auto det3 = [](const D (&x)[3], const D (&y)[3], const D (&z)[3]) {
       return x[0] * (y[1] * z[2] - y[2] * z[1]) + x[1] * (y[2] * z[0] - y[0] * z[2]) + x[2] * (y[0] * z[1] - y[1] * z[0]);
@@ -159,9 +157,9 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
         x.store_aligned(q[c]), e.store_aligned(err[c]);
         sure &= certain_lanes<Arch>(x, e);
       }
+      // every lane (the lanes without a hit are restored below)
       for (int c = 0; c < 3; ++c)
-        for (std::size_t j = 0; j < L; ++j)
-          if (lanes_here >> j & 1u) out[c][h + j] = static_cast<float>(q[c][j]);
+        for (std::size_t j = 0; j < L; ++j) out[c][h + j] = static_cast<float>(q[c][j]);
       // the rest: the scalar certificate, else refine itself (GMP where it must)
       for (std::uint32_t rest = lanes_here & ~sure; rest; rest &= rest - 1) {
         const std::size_t j = std::size_t(std::countr_zero(rest)), i = h + j;
@@ -173,7 +171,9 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
         exact_lane::refine(ray, head + std::size_t(at[i]) * stride, out[0][i], out[1][i], out[2][i]);
       }
     }
-    t = simd::load_lanes<Arch>(out[0]), u = simd::load_lanes<Arch>(out[1]), v = simd::load_lanes<Arch>(out[2]);
+    t = xsimd::select(has, simd::load_lanes<Arch>(out[0]), t);
+    u = xsimd::select(has, simd::load_lanes<Arch>(out[1]), u);
+    v = xsimd::select(has, simd::load_lanes<Arch>(out[2]), v);
   }
 }
 

@@ -250,19 +250,33 @@ void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
 
 // ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
 
+// Tracer::Queue*, or std::nullptr_t for a tracer without a queue.
+template <class Tracer>
+struct QueuePtrOf {
+  using type = std::nullptr_t;
+};
+template <class Tracer>
+  requires(!std::is_void_v<typename Tracer::Queue>)
+struct QueuePtrOf<Tracer> {
+  using type = typename Tracer::Queue*;
+};
+template <class Tracer>
+using QueuePtr = typename QueuePtrOf<Tracer>::type;
+
 // A driver's refine queue for its tracers, which trace rays one at a time:
-// with_refine_queue(job, body) runs body(queue), queue a Tracer::Queue* where the tracer
-// has one (null if the job's rays are too many for it; flushed at the end), else null.
+// with_refine_queue(job, body) runs body(queue), a QueuePtr<Tracer> (null if the job's
+// rays are too many for the queue), and then writes what the queue still holds.
 template <class Tracer, class Body>
 void with_refine_queue(const Job& job, Body&& body) {
-  if constexpr (requires { requires !std::is_void_v<typename Tracer::Queue>; }) {
-    using Queue = typename Tracer::Queue;
-    if (!Queue::fits(job)) return body(static_cast<Queue*>(nullptr));
+  using Ptr = QueuePtr<Tracer>;
+  if constexpr (std::is_same_v<Ptr, std::nullptr_t>) {
+    body(nullptr);
+  } else {
+    using Queue = std::remove_pointer_t<Ptr>;
+    if (!Queue::fits(job)) return body(Ptr{});
     Queue queue(job);
     body(&queue);
     queue.flush();
-  } else {
-    body(nullptr);
   }
 }
 

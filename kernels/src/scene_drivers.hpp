@@ -107,8 +107,10 @@ POLYHIT_OUT_OF_LINE bool test_block_apart(Tracer& tracer, std::size_t b) {
 template <class Tracer>
 class LazyTracer {
  public:
-  LazyTracer(const Job& job, std::size_t ray, int key) : LazyTracer(job, *job.spatial, ray, key) {}
-  LazyTracer(const Job& job, const Blocks& B, std::size_t ray, int key) : job_(job), blocks_(B), ray_(ray), key_(key) {}
+  LazyTracer(const Job& job, std::size_t ray, int key, QueuePtr<Tracer> queue)
+      : LazyTracer(job, *job.spatial, ray, key, queue) {}
+  LazyTracer(const Job& job, const Blocks& B, std::size_t ray, int key, QueuePtr<Tracer> queue)
+      : job_(job), blocks_(B), ray_(ray), key_(key), queue_(queue) {}
   LazyTracer(const LazyTracer&) = delete;
   LazyTracer& operator=(const LazyTracer&) = delete;
   ~LazyTracer() {
@@ -118,7 +120,7 @@ class LazyTracer {
   bool done() const { return tracer_ && tracer_->any; }                   // any hit found
   float best_t() const { return tracer_ ? tracer_->best_t : simd::inf; }  // closest hit so far
   bool test_block(std::size_t b) {  // true when it gave a hit (any hit) or a closer one
-    if (!tracer_) tracer_ = new (storage_) Tracer(job_, blocks_, ray_, key_);
+    if (!tracer_) tracer_ = new (storage_) Tracer(job_, blocks_, ray_, key_), give_queue(*tracer_, queue_);
     return test_block_apart(*tracer_, b);
   }
   void write() const {
@@ -131,6 +133,7 @@ class LazyTracer {
   const Blocks& blocks_;
   std::size_t ray_;
   int key_;
+  QueuePtr<Tracer> queue_;  // where the tracer sends its hit to be refined (block_tracer.hpp)
   // (not std::optional, which GCC 12 takes for maybe-uninitialized here)
   Tracer* tracer_ = nullptr;
   alignas(Tracer) unsigned char storage_[sizeof(Tracer)];
@@ -155,10 +158,12 @@ void trace_box_list(const Job& job, std::size_t i, LazyTracer<Tracer>& tracer) {
 
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_blocks(const Job& job) {
-  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-    LazyTracer<Tracer> tracer(job, i, key);
-    trace_box_list<Arch>(job, i, tracer);
-    tracer.write();
+  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
+    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+      LazyTracer<Tracer> tracer(job, i, key, queue);
+      trace_box_list<Arch>(job, i, tracer);
+      tracer.write();
+    });
   });
 }
 
@@ -168,7 +173,7 @@ POLYHIT_FLATTEN void run_blocks(const Job& job) {
 // rays that cannot reach the scene's box).
 template <class Tracer, class Arch, class Trace>
 void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M valid, const std::uint32_t* idx,
-                       std::size_t m, int key, Trace&& trace) {
+                       std::size_t m, int key, QueuePtr<Tracer> queue, Trace&& trace) {
   bool lane[lanes<Arch>::width];
   simd::store_mask_lanes<Arch>(lane, valid);
   for (std::size_t j = 0; j < m; ++j) {
@@ -176,7 +181,7 @@ void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M 
       miss_writer<Tracer::any_hit>(job)(idx[j]);
       continue;
     }
-    LazyTracer<Tracer> tracer(job, B, idx[j], Tracer::Method::buckets_rays_by_axis ? key : 0);
+    LazyTracer<Tracer> tracer(job, B, idx[j], Tracer::Method::buckets_rays_by_axis ? key : 0, queue);
     trace(idx[j], tracer);
     tracer.write();
   }
@@ -189,15 +194,18 @@ void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M 
 template <class Method, bool AnyHit, class Arch, class Trace>
 void scene_box_packets(const Job& job, Trace&& trace) {
   using M = typename lanes<Arch>::M;
-  run_ray_packets<Method, AnyHit, Arch>(
-      job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M&, auto&& ids, std::size_t m, bool& wrote) {
-        if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
-        if (simd::any(valid)) {
-          trace_lanes_alone<BlockTracer<Method, AnyHit, Arch>, Arch>(job, *job.spatial, valid, ids(), m, key, trace);
-          wrote = true;
-        }
-        return Best<Arch>{};  // no ray can hit: every lane's miss
-      });
+  using Tracer = BlockTracer<Method, AnyHit, Arch>;
+  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
+    run_ray_packets<Method, AnyHit, Arch>(
+        job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M&, auto&& ids, std::size_t m, bool& wrote) {
+          if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+          if (simd::any(valid)) {
+            trace_lanes_alone<Tracer, Arch>(job, *job.spatial, valid, ids(), m, key, queue, trace);
+            wrote = true;
+          }
+          return Best<Arch>{};  // no ray can hit: every lane's miss
+        });
+  });
 }
 
 // ---- Model::blocks in ray packets ----
@@ -237,74 +245,76 @@ void run_block_packets(const Job& job) {
     for (std::size_t j = 0; j < static_cast<std::size_t>(block_lanes); ++j)
       if (pid[j] >= 0 && !on_prim(static_cast<std::size_t>(pid[j]))) return;
   };
-  run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any,
-                                                auto&& ids, std::size_t m, bool& wrote) {
-    Best<Arch> best;
-    const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
-    // the scene's box first, when it saves more than one box test
-    if (job.scene_box && n > 1) {
-      valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
-      if (simd::none(valid)) return Best<Arch>{};
-    }
-    // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
-    // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
-    // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
-    // lost: the pass stops there.
-    static_assert(lanes<Arch>::width <= static_cast<std::size_t>(block_lanes));
-    std::size_t pairs = 0, shared = 0;
-    const std::size_t own = m * ray_own_cost;
-    bool broadcast = true;
-    for (std::size_t b = 0; b < n && broadcast; ++b) {
-      float lo[3], hi[3];
-      box_of(b, lo, hi);
-      reached[b] = boxes.reach(valid, lo, hi);
-      const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
-      pairs += static_cast<std::size_t>(lanes_in_box);
-      shared += lanes_in_box != 0;
-      broadcast = shared * block_lanes <= pairs + own;
-    }
-    if (!broadcast) {
-      // incoherent: ray by ray
-      trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, box_list);
-      wrote = true;
-      return Best<Arch>{};
-    }
-    const auto rd = Method::prepare(lanes_in, key);
-    SpillOnce<Method, Arch> spill{lanes_in};
-    M todo = valid;  // any hit: the lanes still without one
-    for (std::size_t b = 0; b < n; ++b) {
-      if constexpr (AnyHit) {
-        const M tried = reached[b] & todo;
-        if (simd::none(tried)) continue;
-        M left = tried;
-        with_cull(job.cull, [&]<bool Cull>() {
-          prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
-        });
-        todo = simd::and_not(todo, simd::and_not(tried, left));
-        if (simd::none(todo)) break;
-      } else {
-        M in = reached[b];
-        if (simd::none(in)) continue;
-        if constexpr (PacketBoxes<Method, Arch>::depth) {
-          // the box again, with each lane's segment ending past its closest hit so far
-          if (simd::any(best.t < typename lanes<Arch>::F(simd::inf))) {
-            float lo[3], hi[3];
-            box_of(b, lo, hi);
-            in = boxes.reach(in, lo, hi, boxes.limit(best.t));
-            if (simd::none(in)) continue;
-          }
-        }
-        with_cull(job.cull, [&]<bool Cull>() {
-          prims_of(b, [&](std::size_t p) {
-            closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
-            return true;
-          });
-        });
+  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
+    run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any,
+                                                  auto&& ids, std::size_t m, bool& wrote) {
+      Best<Arch> best;
+      const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+      // the scene's box first, when it saves more than one box test
+      if (job.scene_box && n > 1) {
+        valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
+        if (simd::none(valid)) return Best<Arch>{};
       }
-    }
-    if constexpr (AnyHit) any = simd::and_not(valid, todo);
-    else finish_packet<Method, Arch>(P, spill, best);
-    return Best<Arch>(best);  // a copy, as trace_packet explains
+      // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
+      // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
+      // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
+      // lost: the pass stops there.
+      static_assert(lanes<Arch>::width <= static_cast<std::size_t>(block_lanes));
+      std::size_t pairs = 0, shared = 0;
+      const std::size_t own = m * ray_own_cost;
+      bool broadcast = true;
+      for (std::size_t b = 0; b < n && broadcast; ++b) {
+        float lo[3], hi[3];
+        box_of(b, lo, hi);
+        reached[b] = boxes.reach(valid, lo, hi);
+        const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
+        pairs += static_cast<std::size_t>(lanes_in_box);
+        shared += lanes_in_box != 0;
+        broadcast = shared * block_lanes <= pairs + own;
+      }
+      if (!broadcast) {
+        // incoherent: ray by ray
+        trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, queue, box_list);
+        wrote = true;
+        return Best<Arch>{};
+      }
+      const auto rd = Method::prepare(lanes_in, key);
+      SpillOnce<Method, Arch> spill{lanes_in};
+      M todo = valid;  // any hit: the lanes still without one
+      for (std::size_t b = 0; b < n; ++b) {
+        if constexpr (AnyHit) {
+          const M tried = reached[b] & todo;
+          if (simd::none(tried)) continue;
+          M left = tried;
+          with_cull(job.cull, [&]<bool Cull>() {
+            prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
+          });
+          todo = simd::and_not(todo, simd::and_not(tried, left));
+          if (simd::none(todo)) break;
+        } else {
+          M in = reached[b];
+          if (simd::none(in)) continue;
+          if constexpr (PacketBoxes<Method, Arch>::depth) {
+            // the box again, with each lane's segment ending past its closest hit so far
+            if (simd::any(best.t < typename lanes<Arch>::F(simd::inf))) {
+              float lo[3], hi[3];
+              box_of(b, lo, hi);
+              in = boxes.reach(in, lo, hi, boxes.limit(best.t));
+              if (simd::none(in)) continue;
+            }
+          }
+          with_cull(job.cull, [&]<bool Cull>() {
+            prims_of(b, [&](std::size_t p) {
+              closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
+              return true;
+            });
+          });
+        }
+      }
+      if constexpr (AnyHit) any = simd::and_not(valid, todo);
+      else finish_packet<Method, Arch>(P, spill, best);
+      return Best<Arch>(best);  // a copy, as trace_packet explains
+    });
   });
 }
 
@@ -346,10 +356,12 @@ void trace_embree(const Job& job, std::size_t i, LazyTracer<Tracer>& tracer) {
 
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_embree(const Job& job) {
-  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-    LazyTracer<Tracer> tracer(job, i, key);
-    trace_embree<Arch>(job, i, tracer);
-    tracer.write();
+  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
+    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
+      LazyTracer<Tracer> tracer(job, i, key, queue);
+      trace_embree<Arch>(job, i, tracer);
+      tracer.write();
+    });
   });
 }
 
@@ -377,21 +389,23 @@ void run_soup_packets(const Job& job) {
   const Blocks& B = job.prims->blocks();
   const std::size_t alone_cost = B.blocks.size() * block_lanes / lanes<Arch>::width + ray_own_cost;
   const std::size_t packet_cost = job.last - job.first;
-  run_ray_packets<Method, AnyHit, Arch>(
-      job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m, bool& wrote) {
-        valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
-        const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
-        if (reach * alone_cost >= packet_cost)
-          return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key,
-                                                    any);
-        if (reach) {
-          trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, [&](std::size_t, LazyTracer<Tracer>& tracer) {
-            for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
-          });
-          wrote = true;
-        }
-        return Best<Arch>{};  // no ray reaches the box: every lane's miss
-      });
+  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
+    run_ray_packets<Method, AnyHit, Arch>(
+        job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m, bool& wrote) {
+          valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+          const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
+          if (reach * alone_cost >= packet_cost)
+            return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key,
+                                                      any);
+          if (reach) {
+            trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, [&](std::size_t, LazyTracer<Tracer>& tracer) {
+              for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
+            });
+            wrote = true;
+          }
+          return Best<Arch>{};  // no ray reaches the box: every lane's miss
+        });
+  });
 }
 
 // One tracer through the job's model. The soup's ray packets are the closest/any-hit

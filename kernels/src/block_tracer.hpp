@@ -53,10 +53,14 @@ inline constexpr std::int32_t all_prims = std::numeric_limits<std::int32_t>::max
 // The methods whose final hits are refined W at a time from lanes (Method::refine_packet).
 template <class Method, class Arch>
 inline constexpr bool refines_packets = requires { &Method::template refine_packet<Arch>; };
+// ... or a packet's worth of lanes from spilled rays and records (Method::refine_lanes)
+template <class Method, class Arch>
+inline constexpr bool refines_lanes = requires { &Method::template refine_lanes<Arch>; };
 
 // Final hits of rays traced one at a time, held until W are waiting and then refined
-// together in the lanes (refine_packet), not each in scalar code: a driver over rays
-// alone gives its tracers one (BlockTracer::queue), and the hits are written on flush.
+// together in SIMD (refine_packet or refine_lanes), not each in scalar code: a driver
+// over rays alone gives its tracers one (BlockTracer::queue), and the hits are written
+// on flush.
 template <class Method, class Arch>
 class RefineQueue {
  public:
@@ -76,26 +80,42 @@ class RefineQueue {
   // The waiting hits, refined and written (out of line: the drivers are flattened).
   [[gnu::noinline]] void flush() {
     if (!n_) return;
-    using F = typename lanes<Arch>::F;
-    using I = typename lanes<Arch>::I;
-    for (std::size_t j = n_; j < W; ++j) ray_[j] = ray_[0], prim_[j] = -1, t_[j] = simd::inf;
-    const RayView& r = job_.rays;
-    simd::RayLanes<Arch> rays;
-    const float* const fields[6] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z};
-    if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
-      for (int k = 0; k < 3; ++k) rays.o[k] = fields[k][ray_[0]], rays.d[k] = fields[3 + k][ray_[0]];
-    } else {
-      const I at = simd::load_int_lanes<Arch>(ray_);
-      for (int k = 0; k < 3; ++k) rays.o[k] = simd::gather_lanes<Arch>(fields[k], at), rays.d[k] = simd::gather_lanes<Arch>(fields[3 + k], at);
-    }
-    rays.tnear = rays.tfar = F(0.f);  // (not read: refinement reads the line only)
     const Prepared& P = *job_.prims;
-    F t = simd::load_lanes<Arch>(t_), u(0.f), v(0.f);
-    Method::template refine_packet<Arch>(rays, simd::load_int_lanes<Arch>(prim_), P.head.data(), P.head.size(),
-                                         std::size_t(P.head_floats), t, u, v);
-    simd::LaneArray<Arch> ts(t), us(u), vs(v);
+    alignas(64) float t[W], u[W], v[W];
+    alignas(64) std::int32_t fan[W] = {};
+    if constexpr (refines_packets<Method, Arch>) {
+      using F = typename lanes<Arch>::F;
+      using I = typename lanes<Arch>::I;
+      for (std::size_t j = n_; j < W; ++j) ray_[j] = ray_[0], prim_[j] = -1, t_[j] = simd::inf;
+      const RayView& r = job_.rays;
+      simd::RayLanes<Arch> rays;
+      const float* const fields[6] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z};
+      if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
+        for (int k = 0; k < 3; ++k) rays.o[k] = fields[k][ray_[0]], rays.d[k] = fields[3 + k][ray_[0]];
+      } else {
+        const I at = simd::load_int_lanes<Arch>(ray_);
+        for (int k = 0; k < 3; ++k)
+          rays.o[k] = simd::gather_lanes<Arch>(fields[k], at), rays.d[k] = simd::gather_lanes<Arch>(fields[3 + k], at);
+      }
+      rays.tnear = rays.tfar = F(0.f);  // (not read: refinement reads the line only)
+      F ft = simd::load_lanes<Arch>(t_), fu(0.f), fv(0.f);
+      Method::template refine_packet<Arch>(rays, simd::load_int_lanes<Arch>(prim_), P.head.data(), P.head.size(),
+                                           std::size_t(P.head_floats), ft, fu, fv);
+      simd::store_lanes<Arch>(t, ft), simd::store_lanes<Arch>(u, fu), simd::store_lanes<Arch>(v, fv);
+    } else {
+      simd::ScalarRay rays[W];
+      simd::PrimRecord record[W];
+      const simd::PrimRecord* prims[W];
+      for (std::size_t j = 0; j < n_ && j < W; ++j) {
+        rays[j] = scalar_ray(job_.rays, std::size_t(ray_[j]));
+        record[j] = P.record(std::size_t(prim_[j])), prims[j] = &record[j];
+        t[j] = t_[j];
+      }
+      Method::template refine_lanes<Arch>(n_, rays, prims, t, u, v, fan);
+    }
     for (std::size_t j = 0; j < n_ && j < W; ++j)  // (n_ <= W; said, for GCC's -Wmaybe-uninitialized)
-      emit_hit<Method>(job_, std::size_t(ray_[j]), ts[j], us[j], vs[j], static_cast<std::uint32_t>(prim_[j]), 0u);
+      emit_hit<Method>(job_, std::size_t(ray_[j]), t[j], u[j], v[j], static_cast<std::uint32_t>(prim_[j]),
+                       Method::reports_fan ? static_cast<std::uint32_t>(fan[j]) : 0u);
     n_ = 0;
   }
 
@@ -153,7 +173,8 @@ struct BlockTracer : TracerBase<Method_, Arch> {
 
   Best<Arch> best;
   // where the closest hit goes to be refined, if the driver keeps a queue (else at once)
-  using Queue = std::conditional_t<refines_packets<Method, Arch> && !AnyHit, RefineQueue<Method, Arch>, void>;
+  using Queue = std::conditional_t<(refines_packets<Method, Arch> || refines_lanes<Method, Arch>) && !AnyHit,
+                                   RefineQueue<Method, Arch>, void>;
   Queue* queue = nullptr;
   bool any = false;             // any hit: found one (the drivers then stop)
   float best_t = simd::inf;     // closest hit: the smallest t over the lanes (the drivers prune by it)

@@ -287,7 +287,9 @@ void run_block_packets(const Job& job) {
           if (simd::none(tried)) continue;
           M left = tried;
           with_cull(job.cull, [&]<bool Cull>() {
-            prims_of(b, [&](std::size_t p) { return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left)); });
+            prims_of(b, [&](std::size_t p) {
+              return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left));
+            });
           });
           todo = simd::and_not(todo, simd::and_not(tried, left));
           if (simd::none(todo)) break;
@@ -391,16 +393,18 @@ void run_soup_packets(const Job& job) {
   const std::size_t packet_cost = job.last - job.first;
   with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
     run_ray_packets<Method, AnyHit, Arch>(
-        job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m, bool& wrote) {
+        job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m,
+                 bool& wrote) {
           valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
           const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
           if (reach * alone_cost >= packet_cost)
             return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key,
                                                       any);
           if (reach) {
-            trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, [&](std::size_t, LazyTracer<Tracer>& tracer) {
+            const auto all_blocks = [&](std::size_t, LazyTracer<Tracer>& tracer) {
               for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
-            });
+            };
+            trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, all_blocks);
             wrote = true;
           }
           return Best<Arch>{};  // no ray reaches the box: every lane's miss

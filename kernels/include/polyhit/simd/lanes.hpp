@@ -162,8 +162,9 @@ inline void store_int_lanes(std::int32_t* p, typename lanes<Arch>::I x) {
 template <class Arch>
 inline typename lanes<Arch>::F gather_lanes(const float* base, typename lanes<Arch>::I index) {
   if constexpr (std::is_same_v<Arch, scalar_arch>) return base[index];
+  // (AVX-512 masked: GCC 12 warns on the plain form's undefined source)
   else if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)
-    return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xffff, index, base, 4);  // (GCC 12 warns on the unmasked form's undefined source)
+    return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xffff, index, base, 4);
   else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) return _mm256_i32gather_ps(base, index, 4);
   else {
     alignas(64) std::int32_t at[lanes<Arch>::width];

@@ -50,13 +50,6 @@ void for_each_lane_group(const Prepared& P, const Blocks& B, std::size_t b, std:
 
 inline constexpr std::int32_t all_prims = std::numeric_limits<std::int32_t>::max();
 
-// The methods whose final hits are refined W at a time from lanes (Method::refine_packet).
-template <class Method, class Arch>
-inline constexpr bool refines_packets = requires { &Method::template refine_packet<Arch>; };
-// ... or a packet's worth of lanes from spilled rays and records (Method::refine_lanes)
-template <class Method, class Arch>
-inline constexpr bool refines_lanes = requires { &Method::template refine_lanes<Arch>; };
-
 // Final hits of rays traced one at a time, held until W are waiting and then refined
 // together in SIMD (refine_packet or refine_lanes), not each in scalar code: a driver
 // over rays alone gives its tracers one (BlockTracer::queue), and the hits are written
@@ -85,33 +78,21 @@ class RefineQueue {
     alignas(64) std::int32_t fan[W] = {};
     if constexpr (refines_packets<Method, Arch>) {
       using F = typename lanes<Arch>::F;
-      using I = typename lanes<Arch>::I;
       for (std::size_t j = n_; j < W; ++j) ray_[j] = ray_[0], prim_[j] = -1, t_[j] = simd::inf;
       const RayView& r = job_.rays;
+      const typename lanes<Arch>::I at = simd::load_int_lanes<Arch>(ray_);
       simd::RayLanes<Arch> rays;
-      const float* const fields[6] = {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z};
-      if constexpr (std::is_same_v<Arch, simd::scalar_arch>) {
-        for (int k = 0; k < 3; ++k) rays.o[k] = fields[k][ray_[0]], rays.d[k] = fields[3 + k][ray_[0]];
-      } else {
-        const I at = simd::load_int_lanes<Arch>(ray_);
-        for (int k = 0; k < 3; ++k)
-          rays.o[k] = simd::gather_lanes<Arch>(fields[k], at), rays.d[k] = simd::gather_lanes<Arch>(fields[3 + k], at);
-      }
+      rays.o[0] = simd::gather_lanes<Arch>(r.org_x, at), rays.d[0] = simd::gather_lanes<Arch>(r.dir_x, at);
+      rays.o[1] = simd::gather_lanes<Arch>(r.org_y, at), rays.d[1] = simd::gather_lanes<Arch>(r.dir_y, at);
+      rays.o[2] = simd::gather_lanes<Arch>(r.org_z, at), rays.d[2] = simd::gather_lanes<Arch>(r.dir_z, at);
       rays.tnear = rays.tfar = F(0.f);  // (not read: refinement reads the line only)
       F ft = simd::load_lanes<Arch>(t_), fu(0.f), fv(0.f);
-      Method::template refine_packet<Arch>(rays, simd::load_int_lanes<Arch>(prim_), P.head.data(), P.head.size(),
-                                           std::size_t(P.head_floats), ft, fu, fv);
+      refine_packet_of<Method, Arch>(P, rays, simd::load_int_lanes<Arch>(prim_), ft, fu, fv);
       simd::store_lanes<Arch>(t, ft), simd::store_lanes<Arch>(u, fu), simd::store_lanes<Arch>(v, fv);
     } else {
       simd::ScalarRay rays[W];
-      simd::PrimRecord record[W];
-      const simd::PrimRecord* prims[W];
-      for (std::size_t j = 0; j < n_ && j < W; ++j) {
-        rays[j] = scalar_ray(job_.rays, std::size_t(ray_[j]));
-        record[j] = P.record(std::size_t(prim_[j])), prims[j] = &record[j];
-        t[j] = t_[j];
-      }
-      Method::template refine_lanes<Arch>(n_, rays, prims, t, u, v, fan);
+      for (std::size_t j = 0; j < n_ && j < W; ++j) rays[j] = scalar_ray(job_.rays, std::size_t(ray_[j])), t[j] = t_[j];
+      refine_lanes_of<Method, Arch>(P, n_, rays, prim_, t, u, v, fan);
     }
     for (std::size_t j = 0; j < n_ && j < W; ++j)  // (n_ <= W; said, for GCC's -Wmaybe-uninitialized)
       emit_hit<Method>(job_, std::size_t(ray_[j]), t[j], u[j], v[j], static_cast<std::uint32_t>(prim_[j]),
@@ -261,16 +242,6 @@ struct BlockTracer : TracerBase<Method_, Arch> {
   }
 };
 
-// Each valid ray of the job, one at a time ("packets" of width 1, bucketed by axis for
-// the tests that need it): per_ray(i, key). Invalid rays get their miss written.
-template <class Tracer, class PerRay>
-void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
-  for_each_packet<1>(job.rays, nullptr, job.rays.count, Tracer::Method::buckets_rays_by_axis, miss_writer<Tracer::any_hit>(job),
-                             [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key); });
-}
-
-// ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
-
 // Tracer::Queue*, or std::nullptr_t for a tracer without a queue.
 template <class Tracer>
 struct QueuePtrOf {
@@ -307,16 +278,28 @@ void give_queue(Tracer& tracer, Queue queue) {
   if constexpr (requires { tracer.queue = queue; }) tracer.queue = queue;
 }
 
+// Each valid ray of the job, one at a time ("packets" of width 1, bucketed by axis for
+// the tests that need it): per_ray(i, key, queue), queue the job's refine queue
+// (with_refine_queue). Invalid rays get their miss written.
+template <class Tracer, class PerRay>
+void for_each_valid_ray(const Job& job, PerRay&& per_ray) {
+  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
+    for_each_packet<1>(job.rays, nullptr, job.rays.count, Tracer::Method::buckets_rays_by_axis,
+                       miss_writer<Tracer::any_hit>(job),
+                       [&](const std::uint32_t* idx, std::size_t, int key) { per_ray(idx[0], key, queue); });
+  });
+}
+
+// ---- layout (b): one ray broadcast, W primitives of an SoA block in the lanes ----
+
 template <class Tracer>
 POLYHIT_FLATTEN void run_primitive_lanes(const Job& job) {
   const Blocks& B = job.prims->blocks();
-  with_refine_queue<Tracer>(job, [&](auto queue) {
-    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-      Tracer tracer(job, B, i, key);
-      give_queue(tracer, queue);
-      for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
-      tracer.write(job, i);
-    });
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key, QueuePtr<Tracer> queue) {
+    Tracer tracer(job, B, i, key);
+    give_queue(tracer, queue);
+    for (std::size_t b = 0; b < B.blocks.size() && !tracer.any; ++b) tracer.test_block(b);
+    tracer.write(job, i);
   });
 }
 
@@ -326,15 +309,13 @@ template <class Tracer>
 POLYHIT_FLATTEN void run_leaf_lanes(const Job& job) {
   const Blocks& B = job.prims->index_blocks();
   const auto lo = static_cast<std::int32_t>(job.first), hi = static_cast<std::int32_t>(job.last);
-  with_refine_queue<Tracer>(job, [&](auto queue) {
-    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-      Tracer tracer(job, B, i, key);
-      give_queue(tracer, queue);
-      // the blocks that hold [first, last); none for an empty range
-      for (std::size_t b = job.first / block_lanes; b * block_lanes < job.last && !tracer.any; ++b)
-        tracer.test_block(b, lo, hi);
-      tracer.write(job, i);
-    });
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key, QueuePtr<Tracer> queue) {
+    Tracer tracer(job, B, i, key);
+    give_queue(tracer, queue);
+    // the blocks that hold [first, last); none for an empty range
+    for (std::size_t b = job.first / block_lanes; b * block_lanes < job.last && !tracer.any; ++b)
+      tracer.test_block(b, lo, hi);
+    tracer.write(job, i);
   });
 }
 

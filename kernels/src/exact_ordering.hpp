@@ -94,12 +94,40 @@ void emit_hit(const Job& job, std::size_t i, float t, float u, float v, std::uin
 }
 }  // namespace
 
-// The same for a method that refines a packet's hits from the lanes (Method::refine_packet):
+// How a method refines several final hits at once: from lanes (Method::refine_packet), or
+// from spilled rays and records (Method::refine_lanes); else one by one (finish_lane).
+template <class Method, class Arch>
+inline constexpr bool refines_packets = requires { &Method::template refine_packet<Arch>; };
+template <class Method, class Arch>
+inline constexpr bool refines_lanes = requires { &Method::template refine_lanes<Arch>; };
+
+// Method::refine_packet over the soup's primitive data.
+template <class Method, class Arch>
+void refine_packet_of(const Prepared& P, const simd::RayLanes<Arch>& rays, typename lanes<Arch>::I prim,
+                      typename lanes<Arch>::F& t, typename lanes<Arch>::F& u, typename lanes<Arch>::F& v) {
+  Method::template refine_packet<Arch>(rays, prim, P.head.data(), P.head.size(), std::size_t(P.head_floats), t, u, v);
+}
+
+// Method::refine_lanes for the first n <= W lanes: lane j's ray rays[j] hit prim[j] (none
+// where prim[j] < 0).
+template <class Method, class Arch>
+void refine_lanes_of(const Prepared& P, std::size_t n, const simd::ScalarRay* rays, const std::int32_t* prim,
+                     float* t, float* u, float* v, std::int32_t* fan) {
+  constexpr std::size_t W = lanes<Arch>::width;
+  simd::PrimRecord record[W];
+  const simd::PrimRecord* prims[W];
+  for (std::size_t j = 0; j < n && j < W; ++j) {
+    prims[j] = nullptr;
+    if (prim[j] >= 0) record[j] = P.record(std::size_t(prim[j])), prims[j] = &record[j];
+  }
+  Method::template refine_lanes<Arch>(n, rays, prims, t, u, v, fan);
+}
+
+// The same for a method that refines a packet's hits from the lanes (refines_packets):
 // no fan, and a miss keeps t = inf, U = V = 0 (the initial Best).
 template <class Method, class Arch>
 [[gnu::noinline]] Best<Arch> finish_exact_packet(const Prepared& P, const simd::RayLanes<Arch>& rays, Best<Arch> best) {
-  Method::template refine_packet<Arch>(rays, best.prim, P.head.data(), P.head.size(), std::size_t(P.head_floats),
-                                       best.t, best.U, best.V);
+  refine_packet_of<Method, Arch>(P, rays, best.prim, best.t, best.U, best.V);
   return best;
 }
 
@@ -108,21 +136,13 @@ template <class Method, class Arch>
 [[gnu::noinline]] Best<Arch> finish_exact(const Prepared& P, const simd::SpilledRays<Arch>& ray, Best<Arch> best) {
   auto s = best.spill();
   constexpr std::size_t W = lanes<Arch>::width;
-  if constexpr (requires { &Method::template refine_lanes<Arch>; }) {
-    // the method refines the packet's hits at once
-    simd::PrimRecord record[W];
-    const simd::PrimRecord* prims[W];
-    for (std::size_t j = 0; j < W; ++j) {
-      prims[j] = nullptr;
-      if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
-      else record[j] = P.record(std::size_t(s.prim[j])), prims[j] = &record[j];
-    }
-    Method::template refine_lanes<Arch>(W, ray.ray, prims, s.t, s.U, s.V, s.fan);
+  for (std::size_t j = 0; j < W; ++j)
+    if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
+  if constexpr (refines_lanes<Method, Arch>) {
+    refine_lanes_of<Method, Arch>(P, W, ray.ray, s.prim, s.t, s.U, s.V, s.fan);
   } else {
-    for (std::size_t j = 0; j < W; ++j) {
-      if (s.prim[j] < 0) s.U[j] = s.V[j] = 0.f;
-      else finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j], s.fan[j]);
-    }
+    for (std::size_t j = 0; j < W; ++j)
+      if (s.prim[j] >= 0) finish_lane<Method>(P, ray[j], s.prim[j], s.t[j], s.U[j], s.V[j], s.fan[j]);
   }
   best.t = simd::load_lanes<Arch>(s.t);
   best.fan = simd::load_int_lanes<Arch>(s.fan);

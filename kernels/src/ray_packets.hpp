@@ -69,7 +69,7 @@ typename lanes<Arch>::M unhit_step(const Prepared& P, std::size_t p, const RayDa
 // store it at every step.)
 template <class Method, class Arch>
 void finish_packet(const Prepared& P, SpillOnce<Method, Arch>& spill, Best<Arch>& best) {
-  if constexpr (requires { &Method::template refine_packet<Arch>; }) {
+  if constexpr (refines_packets<Method, Arch>) {
     best = finish_exact_packet<Method, Arch>(P, spill.rays, best);
   } else if constexpr (exact_order<Method>) {
     best = finish_exact<Method, Arch>(P, spill.get(), best);

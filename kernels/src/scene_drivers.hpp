@@ -158,12 +158,10 @@ void trace_box_list(const Job& job, std::size_t i, LazyTracer<Tracer>& tracer) {
 
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_blocks(const Job& job) {
-  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
-    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-      LazyTracer<Tracer> tracer(job, i, key, queue);
-      trace_box_list<Arch>(job, i, tracer);
-      tracer.write();
-    });
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key, QueuePtr<Tracer> queue) {
+    LazyTracer<Tracer> tracer(job, i, key, queue);
+    trace_box_list<Arch>(job, i, tracer);
+    tracer.write();
   });
 }
 
@@ -358,12 +356,10 @@ void trace_embree(const Job& job, std::size_t i, LazyTracer<Tracer>& tracer) {
 
 template <class Arch, class Tracer>
 POLYHIT_FLATTEN void run_embree(const Job& job) {
-  with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
-    for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key) {
-      LazyTracer<Tracer> tracer(job, i, key, queue);
-      trace_embree<Arch>(job, i, tracer);
-      tracer.write();
-    });
+  for_each_valid_ray<Tracer>(job, [&](std::size_t i, int key, QueuePtr<Tracer> queue) {
+    LazyTracer<Tracer> tracer(job, i, key, queue);
+    trace_embree<Arch>(job, i, tracer);
+    tracer.write();
   });
 }
 

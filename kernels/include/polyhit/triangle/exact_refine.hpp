@@ -101,7 +101,8 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
     using I = typename simd::lanes<Arch>::I;
     using D = xsimd::batch<double, Arch>;
     constexpr std::size_t W = simd::lanes<Arch>::width, L = D::size;
-    const auto has = xsimd::bool_cast(prim >= I(0));
+    const auto hit_prim = prim >= I(0);
+    const auto has = xsimd::bool_cast(hit_prim);
     const std::uint32_t has_bits = simd::lane_bits<Arch>(has);
     if (!has_bits) return;
     // rows: o (0..2), d (3..5), v0, v1, v2 (6..14), lane by lane; a lane without a hit
@@ -111,7 +112,7 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
     simd::store_int_lanes<Arch>(at, prim);
     for (int k = 0; k < 3; ++k) r.o[k].store_aligned(rows[k]), r.d[k].store_aligned(rows[3 + k]);
     if (head_floats <= std::size_t(std::numeric_limits<std::int32_t>::max())) {
-      const I index = xsimd::select(xsimd::bool_cast(has), prim, I(0)) * I(static_cast<std::int32_t>(stride));
+      const I index = xsimd::select(hit_prim, prim, I(0)) * I(static_cast<std::int32_t>(stride));
       for (int f = 0; f < 9; ++f) simd::gather_lanes<Arch>(head + f, index).store_aligned(rows[6 + f]);
     } else {
       for (std::size_t j = 0; j < W; ++j)

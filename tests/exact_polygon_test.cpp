@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <optional>
 #include <random>
 #include <string>
@@ -122,6 +123,56 @@ TEST(ExactPolygonTest, AgreesBitForBitWithTheTriangleTestOnItsFanTriangles) {
     EXPECT_EQ(bits(poly.v[i]), bits(tri.v[i]));
   }
   EXPECT_GT(hits, 200);
+}
+
+TEST(ExactPolygonTest, ANonPlanarPolygonIsSeenAlongTheRayAsItsFanTrianglesAre) {
+  // Convex polygons with one vertex 2^-11 off the others' plane (within the soup's
+  // tolerance), and lines at 2 to 9 degrees to them, aimed within 80 lifts of the boundary:
+  // seen along such a line a vertex moves by up to 30 times its lift, so the line's hit,
+  // fan, u and v are those of the fan triangles, and not of the plane's 2D polygon.
+  const float h = 0x1p-11f;
+  const std::vector<std::vector<Vec3>> faces = {
+      {{0, 0, 0}, {1, 0, 0}, {1, 1, h}, {0, 1, 0}},
+      {{3, 0, 0}, {4, 0, 0}, {4.5f, 0.75f, 0}, {4, 1.5f, -h}, {3, 1.5f, 0}, {2.5f, 0.75f, 0}}};
+  std::vector<Vec3> corners;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> face_fan;
+  for (std::uint32_t f = 0; f < faces.size(); ++f)
+    for (std::uint32_t k = 0; k + 2 < faces[f].size(); ++k) {
+      corners.insert(corners.end(), {faces[f][0], faces[f][k + 1], faces[f][k + 2]});
+      face_fan.push_back({f, k});
+    }
+  Rays rays;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0.f, 1.f), side(-80.f, 80.f);
+  for (int i = 0; i < 3000; ++i) {
+    const auto& f = faces[i % faces.size()];
+    const std::size_t e = rng() % f.size();
+    const Vec3 a = f[e], b = f[(e + 1) % f.size()];
+    const float s = unit(rng), ex = b.x - a.x, ey = b.y - a.y, len = std::sqrt(ex * ex + ey * ey);
+    const float off = side(rng) * h / len;  // across the edge, in the plane z = 0
+    const Vec3 p{a.x + s * ex + off * ey, a.y + s * ey - off * ex, s * b.z + (1 - s) * a.z};
+    const float azimuth = 6.2831853f * unit(rng), slope = std::tan(0.035f + 0.12f * unit(rng));
+    const Vec3 d{std::cos(azimuth), std::sin(azimuth), -slope};
+    rays.add({p.x - 4 * d.x, p.y - 4 * d.y, p.z - 4 * d.z}, d);
+  }
+  const Hits poly = exact_hits(make_polygons(faces), rays);
+  Hits tri(rays.size());
+  TriangleOptions o;
+  o.test = TriangleTest::exact;
+  intersect(make_triangles(corners), rays.view(), tri.view(), o);
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    SCOPED_TRACE("ray " + std::to_string(i));
+    ASSERT_EQ(poly.hit(i), tri.hit(i));
+    if (!poly.hit(i)) continue;
+    ++hits;
+    EXPECT_EQ(poly.prim[i], face_fan[tri.prim[i]].first);
+    EXPECT_EQ(poly.fan[i], face_fan[tri.prim[i]].second);
+    EXPECT_EQ(bits(poly.u[i]), bits(tri.u[i]));
+    EXPECT_EQ(bits(poly.v[i]), bits(tri.v[i]));
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_LT(hits, 2000);
 }
 
 TEST(ExactPolygonTest, TheFillRuleDecidesWhereThePolygonWindsTwice) {

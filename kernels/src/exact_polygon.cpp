@@ -70,7 +70,7 @@ class FanSigns {
     const double dk = r.d[k], dx = r.d[kx], dy = r.d[ky];
     d_sign_ = dk < 0 ? -1 : 1;
     for (int i = 0; i < p.count; ++i) {
-      const float* v = p.vertices + 3 * i;
+      const float* v = p.vertices + p.stride * i;
       const double a0 = double(v[k]) - r.o[k], ax = double(v[kx]) - r.o[kx], ay = double(v[ky]) - r.o[ky];
       Point& q = q_[i];
       q.x = ax * dk - a0 * dx, q.y = ay * dk - a0 * dy;
@@ -128,8 +128,8 @@ class FanSigns {
   void triangle(int f, float (&tri)[9]) const {
     for (int k = 0; k < 3; ++k) {
       tri[k] = p_.vertices[k];
-      tri[3 + k] = p_.vertices[3 * (f + 1) + k];
-      tri[6 + k] = p_.vertices[3 * (f + 2) + k];
+      tri[3 + k] = p_.vertices[p_.stride * (f + 1) + k];
+      tri[6 + k] = p_.vertices[p_.stride * (f + 2) + k];
     }
   }
 
@@ -242,6 +242,67 @@ void refine(const Ray& r, const Poly& p, float& t, float& u, float& v, std::uint
   if (exact) count(counters.refine_gmp);
 }
 
+namespace {
+// The sign of (b - a) x (c - a) for points of floats, exactly: Shewchuk's (1997) first
+// orient2d bound on the double expression, then GMP.
+int orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
+  const double l = (bx - ax) * (cy - ay), r = (by - ay) * (cx - ax);
+  const double det = l - r, bound = (3 + 16 * eps) * eps * (std::fabs(l) + std::fabs(r));
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  const mpq_class Ax(ax), Ay(ay), Bx(bx), By(by), Cx(cx), Cy(cy);
+  return sign(mpq_class((Bx - Ax) * (Cy - Ay) - (By - Ay) * (Cx - Ax)));
+}
+}  // namespace
+
+ConvexBounds convex_lines(const Vec3* v, int count, const float (&normal)[3], const float (&centre)[3], int axis,
+                          float* lines, int stride) {
+  const int i1 = (axis + 1) % 3, i2 = (axis + 2) % 3;
+  const auto x = [&](int i) { return double(component(v[i % count], i1)); };
+  const auto y = [&](int i) { return double(component(v[i % count], i2)); };
+  for (int i = 0; i < count; ++i) lines[i * stride] = lines[i * stride + 1] = lines[i * stride + 2] = 0.f;
+  const ConvexBounds none{0.f, HUGE_VALF};
+  if (count < 3) return none;
+  for (int i = 0; i < count; ++i)
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(component(v[i], a))) return none;
+  // strictly convex: every turn exactly of one sign; and once round: the edge directions
+  // pass between the half-planes of angle [0, pi) and [pi, 2 pi) twice (a turn is below pi)
+  int sigma = 0, passes = 0;
+  const auto upper = [&](int i) {
+    const double ex = x(i + 1) - x(i), ey = y(i + 1) - y(i);  // signs exact
+    return ey > 0 || (ey == 0 && ex > 0);
+  };
+  for (int i = 0; i < count; ++i) {
+    const int s = orient2d(x(i), y(i), x(i + 1), y(i + 1), x(i + 2), y(i + 2));
+    if (s == 0 || (sigma != 0 && s != sigma)) return none;
+    sigma = s;
+    passes += upper(i) != upper(i + 1);
+  }
+  if (passes != 2) return none;
+  // the lines, in double: each within 2^-23 of the exact edge line's unit normal and
+  // offset 2^-23 max |v - c|_1 (roundings of order 2^-50 and the float's 2^-24), which the
+  // slack's 2^-21 covers with the test's own roundings (polygon/exact.hpp)
+  const double cx = centre[i1], cy = centre[i2];
+  double r1 = 0, lift = 0;
+  for (int i = 0; i < count; ++i) {
+    const double ex = x(i + 1) - x(i), ey = y(i + 1) - y(i), len = std::sqrt(ex * ex + ey * ey);
+    const double mx = -sigma * ey / len, my = sigma * ex / len;
+    float* l = lines + i * stride;
+    l[0] = float(mx), l[1] = float(my), l[2] = float(mx * (x(i) - cx) + my * (y(i) - cy));
+    r1 = std::fmax(r1, std::fabs(x(i) - cx) + std::fabs(y(i) - cy));
+    // h = n.(v - c) within 4 eps of its terms' magnitudes
+    double h = 0, terms = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double e = double(normal[a]) * (double(component(v[i], a)) - double(centre[a]));
+      h += e, terms += std::fabs(e);
+    }
+    lift = std::fmax(lift, std::fabs(h) + 5 * eps * terms);
+  }
+  const auto up = [](double z) { return float(z * (1 + 0x1p-20)); };
+  return {up(3.6 * lift), up(0x1p-21 * r1)};
+}
+
 }  // namespace polyhit::polygon::exact_lane
 
 // The method's hooks (polygon/exact.hpp), here so that no ISA's TU defines them.
@@ -252,7 +313,7 @@ namespace {
 template <bool EvenOdd>
 exact_lane::Poly poly(const simd::PrimRecord& p) {
   using R = ExactRule<EvenOdd>;
-  return {p.head + R::nx, p.head + R::cx, p.slots, p.count};
+  return {p.head + R::nx, p.head + R::cx, p.slots, p.count, R::slot_count};
 }
 }  // namespace
 

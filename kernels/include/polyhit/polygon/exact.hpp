@@ -41,6 +41,23 @@
 // (M0 = |o|_inf + max |v| bounds |c - o|, c being a mean of the vertices) and den~ = n.d
 // within 3u |n|_1 a <= 2^-22 |n|_1 a, plus 2^-140 each. Before the depth, a lane whose line
 // certainly passes outside a ball about c holding every vertex is a miss.
+//
+// Convex polygons first take a cheaper test, which decides most lanes before the winding
+// loop. Let the polygon's 2D projection a (drop the dominant axis of n) be strictly convex
+// and turning once, exactly (exact_lane::convex_lines, at pack time). The line meets the
+// plane at P (t exact), and seen along d each vertex v sits at its projection v' onto the
+// plane along d, |v' - v| <= |n.(v - c)| |d| / |n.d| <= rho. A convex polygon's winding
+// number does not change while no edge passes P, so with dist_i the signed distance of
+// P from edge i's line (positive inside a):
+//   every dist_i > rho: |winding| = 1, a hit under both fill rules;
+//   some dist_i < -rho: P is outside conv(a) grown by rho, which holds conv(a'): a miss.
+// The float test evaluates s_i = l_i.(P~ - c) - w_i with the stored lines (within 2^-23 of
+// the exact unit normals and offsets, relative to c) at P~ = t~ d - (c - o)~, whose
+// coordinates are within err a + 2^-23 (|P~| + m) of P's (err: the depth's bound on t). So
+// |s_i - dist_i| <= 2 err a + 2^-21 m + 2^-20 |P~|_1 + slack, slack = 2^-21 max |v - c|_1
+// covering the lines and s's three roundings, and rho <= lift a / |den~| with lift = 3.6
+// max |n.(v - c)| (|d| <= sqrt 3 a, |n.d| >= |den~| / 2 when the depth is sure). A lane
+// whose min_i s_i is beyond that bound either way is decided; the others take the loop.
 #pragma once
 
 #include <cmath>
@@ -59,9 +76,11 @@ namespace polyhit::polygon {
 
 template <bool EvenOdd>
 struct ExactRule {
-  // radius: max |v|; n1: |n|_1; ball: r^2 for a ball about c that holds every vertex
-  enum Head { nx, ny, nz, cx, cy, cz, radius, n1, ball, head_count };
-  enum Slot { vx, vy, vz, slot_count };                           // vertex i; slot n repeats vertex 0
+  // radius: max |v|; n1: |n|_1; ball: r^2 for a ball about c that holds every vertex;
+  // plane_axis: the axis the 2D projection drops; lift, slack: the convex test's bounds
+  enum Head { nx, ny, nz, cx, cy, cz, radius, n1, ball, plane_axis, lift, slack, head_count };
+  // vertex i, and edge i's line (convex polygons); slot n repeats slot 0
+  enum Slot { vx, vy, vz, lx, ly, lw, slot_count };
   static constexpr bool buckets_rays_by_axis = true;
   static constexpr bool groups_prims_by_axis = false;
   static constexpr bool reports_fan = true;
@@ -84,9 +103,13 @@ struct ExactRule {
       const double e[3] = {double(v.x) - g.centre[0], double(v.y) - g.centre[1], double(v.z) - g.centre[2]};
       r2 = std::fmax(r2, e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     }
+    const exact_lane::ConvexBounds convex =
+        exact_lane::convex_lines(g.vertices.data(), int(n), g.normal, g.centre, g.axis, slots + lx, slot_count);
+    for (int f = lx; f <= lw; ++f) slots[n * slot_count + f] = slots[f];
     // rounded up, l1 by its own roundings, r2 also by the cull's (see test)
     const float h[head_count] = {g.normal[0], g.normal[1], g.normal[2], g.centre[0], g.centre[1], g.centre[2], r,
-                                 static_cast<float>(l1 * (1 + 0x1p-20)), static_cast<float>(r2 * (1 + 0x1p-16))};
+                                 static_cast<float>(l1 * (1 + 0x1p-20)), static_cast<float>(r2 * (1 + 0x1p-16)),
+                                 static_cast<float>(g.axis), convex.lift, convex.slack};
     for (int f = 0; f < head_count; ++f) head[f] = h[f];
     return 0;
   }
@@ -147,7 +170,25 @@ struct ExactRule {
     const M live = near & facing & z.inside;
     M accept(false);
 
+    M open = live;  // the lanes the winding loop decides
     if (simd::any(live)) {
+      // the convex test (above): P~ - c in the 2D projection, and the least s_i
+      const F p[3] = {z.t * r.d[0] - oc[0], z.t * r.d[1] - oc[1], z.t * r.d[2] - oc[2]};
+      const M drop0 = prim(plane_axis) == F(0.f), drop1 = prim(plane_axis) == F(1.f);
+      const F px = simd::select(drop0, p[1], simd::select(drop1, p[2], p[0]));
+      const F py = simd::select(drop0, p[2], simd::select(drop1, p[0], p[1]));
+      F least(simd::inf);
+      for (int i = 0; i < prim.max_count(); ++i)
+        least = min(least, prim.slot(i, lx) * px + (prim.slot(i, ly) * py - prim.slot(i, lw)));
+      const F bound = prim(lift) * rd.dk * z.inv + F(2.02f) * z.err * rd.dk + (simd::abs(px) + simd::abs(py)) * F(0x1p-20f) +
+                      m * F(0x1p-21f) + prim(slack) + F(0x1p-126f);
+      const M inside = least > bound;
+      accept = live & inside;
+      open = simd::and_not(live, inside | (least < simd::negate(bound)));
+      hit.t = z.t;
+      hit.U = z.err;
+    }
+    if (simd::any(open)) {
       // the winding number about the line, and the smallest |Y| and straddling |D| it read
       const int k = rd.k, kx = (k + 1) % 3, ky = (k + 2) % 3;
       const auto project = [&](int i, F& X, F& Y) {
@@ -184,7 +225,7 @@ struct ExactRule {
         return (min_y > ma * F(0x1p-21f)) & (min_d > bound_d) & (bound_d <= F(0x1p100f));  // false for inf
       };
       M sure = certified();
-      if (simd::any(simd::and_not(live, sure))) {
+      if (simd::any(simd::and_not(open, sure))) {
         // the largest |A~| itself, which may be far below |o|_inf + max |v|
         m = zero;
         for (int i = 0; i < prim.max_count(); ++i) {
@@ -193,10 +234,8 @@ struct ExactRule {
         }
         sure = certified();
       }
-      unsure = unsure | simd::and_not(live, sure);
-      accept = live & sure & (EvenOdd ? odd : (winding != zero));
-      hit.t = z.t;
-      hit.U = z.err;
+      unsure = unsure | simd::and_not(open, sure);
+      accept = accept | (open & sure & (EvenOdd ? odd : (winding != zero)));
     }
     if (simd::any(unsure)) {
       const simd::LaneAnswers<Arch> d = decide_lanes<Cull, Arch>(unsure, r, prim, {accept, hit.t, hit.U});
@@ -234,7 +273,7 @@ struct ExactRule {
     return simd::decide_each_lane<Arch>(which, r, in, [&](const simd::ScalarRay& ray, std::size_t j) {
       for (std::size_t f = 0; f < v.size(); ++f) verts.p[f] = v[f][j];
       const float nc[6] = {plane[0][j], plane[1][j], plane[2][j], plane[3][j], plane[4][j], plane[5][j]};
-      return exact_lane::decide(ray, {nc, nc + 3, verts.p, count[j]}, Cull, EvenOdd);
+      return exact_lane::decide(ray, {nc, nc + 3, verts.p, count[j], slot_count}, Cull, EvenOdd);
     });
   }
 

@@ -15,6 +15,7 @@ namespace polyhit::simd {
 template <class Arch>
 struct ExactDepth {
   typename lanes<Arch>::F t, err;  // t~, and the bound on |t~ - t|
+  typename lanes<Arch>::F inv;     // 1 / |den~|
   typename lanes<Arch>::M sure;    // den's sign is den~'s, and the bound holds
   typename lanes<Arch>::M inside;  // certainly tnear <= t <= tfar (with sure)
   typename lanes<Arch>::M outside; // certainly not (with sure)
@@ -33,7 +34,7 @@ ExactDepth<Arch> exact_depth(typename lanes<Arch>::F T, typename lanes<Arch>::F 
   const M sure = den_bound * F(2.f) < aden;
   const M inside = (t - err >= r.tnear) & (t + err <= r.tfar);
   const M outside = (t + err < r.tnear) | (t - err > r.tfar);
-  return {t, err, sure, inside, outside};
+  return {t, err, inv, sure, inside, outside};
 }
 
 }  // namespace polyhit::simd

@@ -72,6 +72,9 @@ void finish_packet(const Prepared& P, SpillOnce<Method, Arch>& spill, Best<Arch>
   if constexpr (refines_packets<Method, Arch>) {
     best = finish_exact_packet<Method, Arch>(P, spill.rays, best);
   } else if constexpr (exact_order<Method>) {
+    // a packet without a hit keeps the initial Best, and spills nothing
+    using I = typename lanes<Arch>::I;
+    if (simd::none(LanePrims<Arch>::int_less(I(-1), best.prim))) return;
     best = finish_exact<Method, Arch>(P, spill.get(), best);
   } else {
     // one division per ray for u and v (0/1 on a miss)
@@ -147,31 +150,52 @@ struct PacketIds {
   }
 };
 
-// Rays of packets whose valid lanes span several buckets wait here, 256 at a time, and
-// are then regrouped by for_each_packet into packets of one bucket (invalid ones get
-// their miss written).
+// Valid rays of packets whose lanes span several buckets wait here with their buckets,
+// 256 at a time, and are then regrouped into packets of one bucket.
 template <std::size_t W>
 struct PendingRays {
-  static constexpr std::size_t max = 256;
+  static constexpr std::size_t max = 256, buckets = 6;
   struct Packet {
     std::size_t at, n;
     int key;
   };
   std::uint32_t rays[max + W];
+  std::int32_t keys[max + W];
   std::size_t count = 0;
   std::uint32_t grouped[max + W];
   Packet packets[max + W];  // at most one per ray
   std::size_t packet_count = 0, next = 0;
 
-  template <class OnInvalid>
-  void regroup(const RayView& r, OnInvalid&& on_invalid) {
+  // The rays base + j of a packet (j < n): the valid ones wait, the others get their miss.
+  template <class Arch, class OnInvalid>
+  void add(std::size_t base, std::size_t n, typename lanes<Arch>::M valid, typename lanes<Arch>::I key,
+           OnInvalid&& on_invalid) {
+    bool ok[W];
+    alignas(64) std::int32_t k[W];
+    simd::store_mask_lanes<Arch>(ok, valid);
+    simd::store_int_lanes<Arch>(k, key);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!ok[j]) {
+        on_invalid(base + j);
+        continue;
+      }
+      rays[count] = static_cast<std::uint32_t>(base + j), keys[count] = k[j];
+      ++count;
+    }
+  }
+
+  // By bucket, in order within each: packets of up to W rays.
+  void regroup() {
+    std::size_t start[buckets + 1] = {};
+    for (std::size_t i = 0; i < count; ++i) ++start[keys[i] + 1];
+    for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
+    std::size_t at[buckets];
+    for (std::size_t b = 0; b < buckets; ++b) at[b] = start[b];
+    for (std::size_t i = 0; i < count; ++i) grouped[at[keys[i]]++] = rays[i];
     packet_count = next = 0;
-    std::size_t at = 0;
-    for_each_packet<W>(r, rays, count, true, on_invalid, [&](const std::uint32_t* ids, std::size_t m, int k) {
-      for (std::size_t j = 0; j < m; ++j) grouped[at + j] = ids[j];
-      packets[packet_count++] = {at, m, k};
-      at += m;
-    });
+    for (std::size_t b = 0; b < buckets; ++b)
+      for (std::size_t p = start[b]; p < start[b + 1]; p += W)
+        packets[packet_count++] = {p, start[b + 1] - p < W ? start[b + 1] - p : W, static_cast<int>(b)};
     count = 0;
   }
 };
@@ -215,10 +239,7 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
     if (pending.next < pending.packet_count) {
       const auto& p = pending.packets[pending.next++];
       given = pending.grouped + p.at, n = p.n, key = p.key;
-      RayPacket<Arch> packet;
-      packet.gather(r, given, n);
-      lanes_in = packet.lanes_();
-      valid = simd::load_mask_lanes<Arch>(packet.valid);
+      lanes_in = gather_packet<Arch>(r, given, n, valid);
     } else if (next_base < count) {
       base = next_base;
       next_base += W;
@@ -240,12 +261,12 @@ POLYHIT_FLATTEN void run_ray_packets(const Job& job, Trace&& trace) {
       }
       if (bucket) key = uniform_axis_key<Arch>(lanes_in, valid);
       if (key < 0) {
-        for (std::size_t j = 0; j < n; ++j) pending.rays[pending.count++] = static_cast<std::uint32_t>(base + j);
-        if (pending.count >= pending.max) pending.regroup(r, on_invalid);
+        pending.template add<Arch>(base, n, valid, axis_keys<Arch>(lanes_in), on_invalid);
+        if (pending.count >= pending.max) pending.regroup();
         continue;
       }
     } else if (pending.count) {
-      pending.regroup(r, on_invalid);
+      pending.regroup();
       continue;
     } else {
       break;

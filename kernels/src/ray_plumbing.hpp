@@ -57,6 +57,18 @@ int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M vali
   return -1;
 }
 
+// Each lane's bucket, simd::ray_axis_key.
+template <class Arch>
+typename lanes<Arch>::I axis_keys(const simd::RayLanes<Arch>& r) {
+  using F = typename lanes<Arch>::F;
+  using I = typename lanes<Arch>::I;
+  const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]);
+  const auto x = (ax > ay) & (ax > az);
+  const auto y = simd::and_not(ay > az, ax > ay);
+  const F dk = simd::select(x, r.d[0], simd::select(y, r.d[1], r.d[2]));
+  return simd::select_int(x, I(0), simd::select_int(y, I(2), I(4))) + simd::select_int(dk < F(0.f), I(1), I(0));
+}
+
 // body.template operator()<Cull>() for the query's culling. The drivers are compiled once
 // for both values and branch here, around their innermost loops over primitives: compiled
 // once per value, they were almost half of the kernels' compile time. (A branch per test
@@ -134,6 +146,35 @@ struct RayPacket {
     return out;
   }
 };
+
+// The rays idx[0..n) as lanes, and in `valid` the lanes below n; by hardware gathers where
+// the ray indices fit their 32-bit lanes (a regrouped packet's rays are scattered).
+template <class Arch>
+simd::RayLanes<Arch> gather_packet(const RayView& r, const std::uint32_t* idx, std::size_t n,
+                                   typename lanes<Arch>::M& valid) {
+  using F = typename lanes<Arch>::F;
+  constexpr std::size_t W = lanes<Arch>::width;
+  RayPacket<Arch> packet;
+  if (std::is_same_v<Arch, simd::scalar_arch> || r.count > 0x7fffffffu) {
+    packet.gather(r, idx, n);
+    valid = simd::load_mask_lanes<Arch>(packet.valid);
+    return packet.lanes_();
+  }
+  alignas(64) std::int32_t at[W];
+  for (std::size_t j = 0; j < W; ++j) at[j] = static_cast<std::int32_t>(idx[j < n ? j : 0]), packet.valid[j] = j < n;
+  valid = simd::load_mask_lanes<Arch>(packet.valid);
+  const typename lanes<Arch>::I index = simd::load_int_lanes<Arch>(at);
+  simd::RayLanes<Arch> out;
+  const float* const o[3] = {r.org_x, r.org_y, r.org_z};
+  const float* const d[3] = {r.dir_x, r.dir_y, r.dir_z};
+  for (int a = 0; a < 3; ++a) out.o[a] = simd::gather_lanes<Arch>(o[a], index), out.d[a] = simd::gather_lanes<Arch>(d[a], index);
+  // clamp_tnear and clamp_tfar, keeping a NaN
+  const F big(std::numeric_limits<float>::max());
+  const F tnear = simd::gather_lanes<Arch>(r.tnear, index), tfar = simd::gather_lanes<Arch>(r.tfar, index);
+  out.tnear = simd::select(tnear < simd::negate(big), simd::negate(big), tnear);
+  out.tfar = simd::select(tfar > big, big, tfar);
+  return out;
+}
 
 // Whether the rays of a call over `prims` primitives go in packets of one ray_axis_key:
 // always for a test that needs it (buckets_rays_by_axis), and from buckets_rays_from

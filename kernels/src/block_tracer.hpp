@@ -257,7 +257,8 @@ using QueuePtr = typename QueuePtrOf<Tracer>::type;
 
 // A driver's refine queue for its tracers, which trace rays one at a time:
 // with_refine_queue(job, body) runs body(queue), a QueuePtr<Tracer> (null if the job's
-// rays are too many for the queue), and then writes what the queue still holds.
+// rays are too many for the queue, or one: a single hit costs less refined alone), and
+// then writes what the queue still holds.
 template <class Tracer, class Body>
 void with_refine_queue(const Job& job, Body&& body) {
   using Ptr = QueuePtr<Tracer>;
@@ -265,7 +266,7 @@ void with_refine_queue(const Job& job, Body&& body) {
     body(nullptr);
   } else {
     using Queue = std::remove_pointer_t<Ptr>;
-    if (!Queue::fits(job)) return body(Ptr{});
+    if (!Queue::fits(job) || job.rays.count <= 1) return body(Ptr{});
     Queue queue(job);
     body(&queue);
     queue.flush();

@@ -25,6 +25,74 @@
 
 namespace polyhit::polygon {
 
+// The floats at the lanes' byte addresses, as doubles, by one gather (AVX2, AVX-512; a
+// template, so that each ISA's TU has its own: simd/lanes.hpp).
+template <class Arch, class Addresses>
+xsimd::batch<double, Arch> gather_addresses(Addresses a) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)  // (masked: GCC 12 warns on the plain forms' undefined sources)
+    return _mm512_maskz_cvtps_pd(0xff, _mm512_mask_i64gather_ps(_mm256_setzero_ps(), 0xff, a, nullptr, 1));
+  else
+    return _mm256_cvtps_pd(_mm256_i64gather_ps(static_cast<const float*>(nullptr), a, 1));
+}
+
+// Lane j of the result: the float at byte address at[j] + offset, as a double.
+template <class Arch>
+xsimd::batch<double, Arch> floats_at(const std::int64_t* at, std::int64_t offset) {
+  using D = xsimd::batch<double, Arch>;
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
+    return gather_addresses<Arch>(_mm512_maskz_add_epi64(0xff, _mm512_load_si512(at), _mm512_set1_epi64(offset)));
+  } else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) {
+    const __m256i a = _mm256_load_si256(reinterpret_cast<const __m256i*>(at));
+    return gather_addresses<Arch>(_mm256_add_epi64(a, _mm256_set1_epi64x(offset)));
+  } else {
+    alignas(64) double x[D::size];
+    for (std::size_t j = 0; j < D::size; ++j) x[j] = *reinterpret_cast<const float*>(at[j] + offset);
+    return D::load_aligned(x);
+  }
+}
+
+// Lane j's vertex min(i, count_j - 1), its coordinates in the order of lane j's axes.
+template <class Arch>
+struct VertexLanes {
+  using D = xsimd::batch<double, Arch>;
+  static constexpr std::size_t L = D::size;
+  alignas(64) std::int64_t address[3][L];  // of coordinate axes[c] of vertex 0, in bytes
+  alignas(64) std::int64_t last[L];        // count - 1
+  std::int64_t stride;                     // bytes from one vertex to the next
+
+  VertexLanes(const float* const (&slots)[L], const int (&count)[L], const int (&k)[L], const int (&x)[L],
+              const int (&y)[L], int slot_floats)
+      : stride(std::int64_t(slot_floats) * 4) {
+    for (std::size_t j = 0; j < L; ++j) {
+      const auto base = std::int64_t(reinterpret_cast<std::uintptr_t>(slots[j]));
+      address[0][j] = base + 4 * k[j], address[1][j] = base + 4 * x[j], address[2][j] = base + 4 * y[j];
+      last[j] = count[j] - 1;
+    }
+  }
+
+  void get(int i, D (&out)[3]) const {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
+      const __m512i v = _mm512_maskz_min_epi64(0xff, _mm512_set1_epi64(i), _mm512_load_si512(last));
+      const __m512i at = _mm512_maskz_mullo_epi64(0xff, v, _mm512_set1_epi64(stride));
+      for (int c = 0; c < 3; ++c)
+        out[c] = gather_addresses<Arch>(_mm512_maskz_add_epi64(0xff, at, _mm512_load_si512(address[c])));
+    } else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) {
+      const __m256i n = _mm256_load_si256(reinterpret_cast<const __m256i*>(last)), iv = _mm256_set1_epi64x(i);
+      const __m256i v = _mm256_blendv_epi8(iv, n, _mm256_cmpgt_epi64(iv, n));  // min(i, last)
+      const __m256i at = _mm256_mul_epu32(v, _mm256_set1_epi64x(stride));     // both below 2^32
+      for (int c = 0; c < 3; ++c)
+        out[c] = gather_addresses<Arch>(
+            _mm256_add_epi64(at, _mm256_load_si256(reinterpret_cast<const __m256i*>(address[c]))));
+    } else {
+      for (int c = 0; c < 3; ++c) {
+        alignas(64) std::int64_t at[L];
+        for (std::size_t j = 0; j < L; ++j) at[j] = address[c][j] + std::min<std::int64_t>(i, last[j]) * stride;
+        out[c] = floats_at<Arch>(at, 0);
+      }
+    }
+  }
+};
+
 // Lanes i < n with prims[i] non-null: the polygon prims[i] hit by rays[i], with the head
 // and slot layout of Rule (ExactRule), whose refine is the scalar fallback.
 template <class Rule, class Arch>
@@ -70,22 +138,25 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
           if (std::fabs(d[j][c]) > std::fabs(d[j][k])) k = c;
         ak[j] = k, ax[j] = (k + 1) % 3, ay[j] = (k + 2) % 3;
       }
-      // lane j of the result: p[j][at] (or p[j][at[j]]) as a double
-      const auto load = [&](const float* const(&p)[L], int at) POLYHIT_REFINE_INLINE {
-        alignas(64) double x[L];
-        for (std::size_t j = 0; j < L; ++j) x[j] = double(p[j][at]);
-        return D::load_aligned(x);
-      };
-      const auto load_at = [&](const float* const(&p)[L], const int (&at)[L]) POLYHIT_REFINE_INLINE {
-        alignas(64) double x[L];
-        for (std::size_t j = 0; j < L; ++j) x[j] = double(p[j][at[j]]);
-        return D::load_aligned(x);
+      // the lanes' addresses: the head, the ray, and the ray's o and d on its axes k, k+1, k+2
+      alignas(64) std::int64_t head_at[L], ray_at[L], axis_at[3][L];
+      for (std::size_t j = 0; j < L; ++j) {
+        head_at[j] = std::int64_t(reinterpret_cast<std::uintptr_t>(head[j]));
+        ray_at[j] = std::int64_t(reinterpret_cast<std::uintptr_t>(o[j]));
+        axis_at[0][j] = ray_at[j] + 4 * ak[j], axis_at[1][j] = ray_at[j] + 4 * ax[j], axis_at[2][j] = ray_at[j] + 4 * ay[j];
+      }
+      const auto head_field = [&](int f) POLYHIT_REFINE_INLINE { return floats_at<Arch>(head_at, 4 * f); };
+      const auto ray_o = [&](const std::int64_t* at) POLYHIT_REFINE_INLINE { return floats_at<Arch>(at, 0); };
+      const auto ray_d = [&](const std::int64_t* at) POLYHIT_REFINE_INLINE {
+        return floats_at<Arch>(at, std::int64_t(offsetof(simd::ScalarRay, d) - offsetof(simd::ScalarRay, o)));
       };
 
       // t: Plane<double> and PlaneBounds, then certified_quotient
       D T = zero, den = zero, T_err = zero, den_err = zero;
       for (int k = 0; k < 3; ++k) {
-        const D nk = load(head, Rule::nx + k), ck = load(head, Rule::cx + k), ok = load(o, k), dk = load(d, k);
+        alignas(64) std::int64_t at[L];
+        for (std::size_t j = 0; j < L; ++j) at[j] = ray_at[j] + 4 * k;
+        const D nk = head_field(Rule::nx + k), ck = head_field(Rule::cx + k), ok = ray_o(at), dk = ray_d(at);
         T = T + nk * (ck - ok), den = den + nk * dk;
         T_err = T_err + xsimd::abs(nk) * xsimd::abs(ck - ok), den_err = den_err + xsimd::abs(nk * dk);
       }
@@ -102,17 +173,16 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
 
       // FanSigns: each vertex projected along d, X = A_{k+1} d_k - A_k d_{k+1}, Y likewise,
       // with bounds ex, ey; D(a, b) = X_a Y_b - Y_a X_b and its bound
-      const D dk = load_at(d, ak), dx = load_at(d, ax), dy = load_at(d, ay);
-      const D o_k = load_at(o, ak), o_x = load_at(o, ax), o_y = load_at(o, ay);
+      const D dk = ray_d(axis_at[0]), dx = ray_d(axis_at[1]), dy = ray_d(axis_at[2]);
+      const D o_k = ray_o(axis_at[0]), o_x = ray_o(axis_at[1]), o_y = ray_o(axis_at[2]);
+      const VertexLanes<Arch> vertices(slots, count, ak, ax, ay, Rule::slot_count);
       struct Point {
         D x, y, ex, ey;
       };
       const auto project = [&](int i) POLYHIT_REFINE_INLINE {
-        int at[L];
-        for (std::size_t j = 0; j < L; ++j) at[j] = std::min(i, count[j] - 1) * Rule::slot_count;
-        int ck[L], cx[L], cy[L];
-        for (std::size_t j = 0; j < L; ++j) ck[j] = at[j] + ak[j], cx[j] = at[j] + ax[j], cy[j] = at[j] + ay[j];
-        const D a0 = load_at(slots, ck) - o_k, a1 = load_at(slots, cx) - o_x, a2 = load_at(slots, cy) - o_y;
+        D v[3];
+        vertices.get(i, v);
+        const D a0 = v[0] - o_k, a1 = v[1] - o_x, a2 = v[2] - o_y;
         return Point{a1 * dk - a0 * dx, a2 * dk - a0 * dy, D(4 * eps) * (xsimd::abs(a1 * dk) + xsimd::abs(a0 * dx)),
                      D(4 * eps) * (xsimd::abs(a2 * dk) + xsimd::abs(a0 * dy))};
       };

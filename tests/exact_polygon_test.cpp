@@ -71,6 +71,37 @@ const std::vector<std::vector<Vec3>> quads = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, 
                                               {{-1, -1, 0}, {0, -1, 0}, {0, 0, 0}, {-1, 0, 0}},
                                               {{0, -1, 0}, {1, -1, 0}, {1, 0, 0}, {0, 0, 0}}};
 
+// Each ray's exact polygon hit is the exact triangle test's on the faces' fans from vertex
+// 0: hit, prim and fan triangle, u and v, and t when `same_t` (planar faces, whose plane
+// is their triangles'). Returns the number of hits.
+int expect_fans_agree(const std::vector<std::vector<Vec3>>& faces, const Rays& rays, bool same_t) {
+  std::vector<Vec3> corners;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> face_fan;
+  for (std::uint32_t f = 0; f < faces.size(); ++f)
+    for (std::uint32_t k = 0; k + 2 < faces[f].size(); ++k) {
+      corners.insert(corners.end(), {faces[f][0], faces[f][k + 1], faces[f][k + 2]});
+      face_fan.push_back({f, k});
+    }
+  const Hits poly = exact_hits(make_polygons(faces), rays);
+  Hits tri(rays.size());
+  TriangleOptions o;
+  o.test = TriangleTest::exact;
+  intersect(make_triangles(corners), rays.view(), tri.view(), o);
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    SCOPED_TRACE("ray " + std::to_string(i));
+    EXPECT_EQ(poly.hit(i), tri.hit(i));
+    if (!poly.hit(i) || !tri.hit(i)) continue;
+    ++hits;
+    EXPECT_EQ(poly.prim[i], face_fan[tri.prim[i]].first);
+    EXPECT_EQ(poly.fan[i], face_fan[tri.prim[i]].second);
+    if (same_t) EXPECT_EQ(bits(poly.t[i]), bits(tri.t[i]));
+    EXPECT_EQ(bits(poly.u[i]), bits(tri.u[i]));
+    EXPECT_EQ(bits(poly.v[i]), bits(tri.v[i]));
+  }
+  return hits;
+}
+
 TEST(ExactPolygonTest, ALineThroughASharedEdgeOrVertexIsClaimedByExactlyOnePolygon) {
   for (const Vec3 p : {Vec3{0, 0.5f, 0}, Vec3{0.5f, 0, 0}, Vec3{0, -0.25f, 0}, Vec3{0, 0, 0}}) {
     const Rays rays = through(p);
@@ -86,13 +117,6 @@ TEST(ExactPolygonTest, AgreesBitForBitWithTheTriangleTestOnItsFanTriangles) {
       {{0, 0, 1}, {2, 0, 1}, {3, 1.5f, 1}, {1.5f, 3, 1}, {-0.5f, 1.25f, 1}},           // convex pentagon
       {{0, 0, 2}, {3, 0, 2}, {3, 1, 2}, {1, 1, 2}, {1, 3, 2}, {0, 3, 2}},                 // L, concave
       {{-2, -2, 0.5f}, {-0.5f, -2, 0.5f}, {-0.5f, -0.75f, 0.5f}, {-2, -0.75f, 0.5f}}};  // rectangle
-  std::vector<Vec3> corners;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> face_fan;
-  for (std::uint32_t f = 0; f < faces.size(); ++f)
-    for (std::uint32_t k = 0; k + 2 < faces[f].size(); ++k) {
-      corners.insert(corners.end(), {faces[f][0], faces[f][k + 1], faces[f][k + 2]});
-      face_fan.push_back({f, k});
-    }
   Rays rays;
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> pos(-2.5f, 3.5f), dir(-0.5f, 0.5f);
@@ -105,24 +129,7 @@ TEST(ExactPolygonTest, AgreesBitForBitWithTheTriangleTestOnItsFanTriangles) {
         for (std::size_t i = 0; i < r.size(); ++i) rays.add(r.origin(i), r.direction(i));
       }
     }
-  const Hits poly = exact_hits(make_polygons(faces), rays);
-  Hits tri(rays.size());
-  TriangleOptions o;
-  o.test = TriangleTest::exact;
-  intersect(make_triangles(corners), rays.view(), tri.view(), o);
-  int hits = 0;
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    SCOPED_TRACE("ray " + std::to_string(i));
-    ASSERT_EQ(poly.hit(i), tri.hit(i));
-    if (!poly.hit(i)) continue;
-    ++hits;
-    EXPECT_EQ(poly.prim[i], face_fan[tri.prim[i]].first);
-    EXPECT_EQ(poly.fan[i], face_fan[tri.prim[i]].second);
-    EXPECT_EQ(bits(poly.t[i]), bits(tri.t[i]));
-    EXPECT_EQ(bits(poly.u[i]), bits(tri.u[i]));
-    EXPECT_EQ(bits(poly.v[i]), bits(tri.v[i]));
-  }
-  EXPECT_GT(hits, 200);
+  EXPECT_GT(expect_fans_agree(faces, rays, true), 200);
 }
 
 TEST(ExactPolygonTest, ANonPlanarPolygonIsSeenAlongTheRayAsItsFanTrianglesAre) {
@@ -134,13 +141,6 @@ TEST(ExactPolygonTest, ANonPlanarPolygonIsSeenAlongTheRayAsItsFanTrianglesAre) {
   const std::vector<std::vector<Vec3>> faces = {
       {{0, 0, 0}, {1, 0, 0}, {1, 1, h}, {0, 1, 0}},
       {{3, 0, 0}, {4, 0, 0}, {4.5f, 0.75f, 0}, {4, 1.5f, -h}, {3, 1.5f, 0}, {2.5f, 0.75f, 0}}};
-  std::vector<Vec3> corners;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> face_fan;
-  for (std::uint32_t f = 0; f < faces.size(); ++f)
-    for (std::uint32_t k = 0; k + 2 < faces[f].size(); ++k) {
-      corners.insert(corners.end(), {faces[f][0], faces[f][k + 1], faces[f][k + 2]});
-      face_fan.push_back({f, k});
-    }
   Rays rays;
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> unit(0.f, 1.f), side(-80.f, 80.f);
@@ -155,22 +155,7 @@ TEST(ExactPolygonTest, ANonPlanarPolygonIsSeenAlongTheRayAsItsFanTrianglesAre) {
     const Vec3 d{std::cos(azimuth), std::sin(azimuth), -slope};
     rays.add({p.x - 4 * d.x, p.y - 4 * d.y, p.z - 4 * d.z}, d);
   }
-  const Hits poly = exact_hits(make_polygons(faces), rays);
-  Hits tri(rays.size());
-  TriangleOptions o;
-  o.test = TriangleTest::exact;
-  intersect(make_triangles(corners), rays.view(), tri.view(), o);
-  int hits = 0;
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    SCOPED_TRACE("ray " + std::to_string(i));
-    ASSERT_EQ(poly.hit(i), tri.hit(i));
-    if (!poly.hit(i)) continue;
-    ++hits;
-    EXPECT_EQ(poly.prim[i], face_fan[tri.prim[i]].first);
-    EXPECT_EQ(poly.fan[i], face_fan[tri.prim[i]].second);
-    EXPECT_EQ(bits(poly.u[i]), bits(tri.u[i]));
-    EXPECT_EQ(bits(poly.v[i]), bits(tri.v[i]));
-  }
+  const int hits = expect_fans_agree(faces, rays, false);
   EXPECT_GT(hits, 1000);
   EXPECT_LT(hits, 2000);
 }

@@ -14,9 +14,18 @@ namespace polyhit::detail {
 using simd::lanes;
 
 namespace {
+// tnear and tfar clamped to finite values, lane by lane, since t = +-inf can never be hit
+// (a NaN stays NaN): clamp_tnear and clamp_tfar.
+template <class Arch>
+void clamp_t_lanes(simd::RayLanes<Arch>& r) {
+  using F = typename lanes<Arch>::F;
+  const F big(simd::max_float);
+  r.tnear = simd::select(r.tnear < simd::negate(big), simd::negate(big), r.tnear);
+  r.tfar = simd::select(r.tfar > big, big, r.tfar);
+}
+
 // The rays every test misses without looking at a primitive (zero, NaN or infinite o or d
-// components; NaN tnear or tfar; tnear > tfar), lane by lane; and tnear and tfar clamped
-// to finite values, since t = +-inf can never be hit.
+// components; NaN tnear or tfar; tnear > tfar), lane by lane; and t clamped (clamp_t_lanes).
 template <class Arch>
 typename lanes<Arch>::M valid_lanes(simd::RayLanes<Arch>& r) {
   using F = typename lanes<Arch>::F;
@@ -24,8 +33,7 @@ typename lanes<Arch>::M valid_lanes(simd::RayLanes<Arch>& r) {
   auto ok = (simd::abs(r.o[0]) <= big) & (simd::abs(r.o[1]) <= big) & (simd::abs(r.o[2]) <= big) &
             (simd::abs(r.d[0]) <= big) & (simd::abs(r.d[1]) <= big) & (simd::abs(r.d[2]) <= big) &
             ((r.d[0] != zero) | (r.d[1] != zero) | (r.d[2] != zero)) & (r.tnear <= r.tfar);
-  r.tnear = simd::select(r.tnear < F(-simd::max_float), F(-simd::max_float), r.tnear);
-  r.tfar = simd::select(r.tfar > big, big, r.tfar);
+  clamp_t_lanes<Arch>(r);
   return ok;
 }
 
@@ -37,14 +45,23 @@ inline bool ray_is_valid(const RayView& r, std::size_t i) {
 }
 }  // namespace
 
+// The lanes whose dominant axis of d is x, and y (the others: z), by ray_axis_key's
+// first-of-ties rule.
+template <class Arch>
+void dominant_axis_lanes(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M& x, typename lanes<Arch>::M& y) {
+  using F = typename lanes<Arch>::F;
+  const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]);
+  x = (ax > ay) & (ax > az);
+  y = simd::and_not(ay > az, ax > ay);
+}
+
 // The packet's bucket (simd::ray_axis_key) when every valid lane has the same one, else -1.
 template <class Arch>
 int uniform_axis_key(const simd::RayLanes<Arch>& r, typename lanes<Arch>::M valid) {
   using F = typename lanes<Arch>::F;
-  const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]), zero(0.f);
-  // the same first-of-ties rule as ray_axis_key
-  const auto x = (ax > ay) & (ax > az);
-  const auto y = simd::and_not(ay > az, ax > ay);
+  const F zero(0.f);
+  typename lanes<Arch>::M x, y;
+  dominant_axis_lanes<Arch>(r, x, y);
   const auto z = simd::mask_not(x | y);
   for (int k = 0; k < 3; ++k) {
     const auto on = k == 0 ? x : (k == 1 ? y : z);
@@ -62,9 +79,8 @@ template <class Arch>
 typename lanes<Arch>::I axis_keys(const simd::RayLanes<Arch>& r) {
   using F = typename lanes<Arch>::F;
   using I = typename lanes<Arch>::I;
-  const F ax = simd::abs(r.d[0]), ay = simd::abs(r.d[1]), az = simd::abs(r.d[2]);
-  const auto x = (ax > ay) & (ax > az);
-  const auto y = simd::and_not(ay > az, ax > ay);
+  typename lanes<Arch>::M x, y;
+  dominant_axis_lanes<Arch>(r, x, y);
   const F dk = simd::select(x, r.d[0], simd::select(y, r.d[1], r.d[2]));
   return simd::select_int(x, I(0), simd::select_int(y, I(2), I(4))) + simd::select_int(dk < F(0.f), I(1), I(0));
 }
@@ -152,27 +168,25 @@ struct RayPacket {
 template <class Arch>
 simd::RayLanes<Arch> gather_packet(const RayView& r, const std::uint32_t* idx, std::size_t n,
                                    typename lanes<Arch>::M& valid) {
-  using F = typename lanes<Arch>::F;
   constexpr std::size_t W = lanes<Arch>::width;
-  RayPacket<Arch> packet;
   if (std::is_same_v<Arch, simd::scalar_arch> || r.count > 0x7fffffffu) {
+    RayPacket<Arch> packet;
     packet.gather(r, idx, n);
     valid = simd::load_mask_lanes<Arch>(packet.valid);
     return packet.lanes_();
   }
   alignas(64) std::int32_t at[W];
-  for (std::size_t j = 0; j < W; ++j) at[j] = static_cast<std::int32_t>(idx[j < n ? j : 0]), packet.valid[j] = j < n;
-  valid = simd::load_mask_lanes<Arch>(packet.valid);
+  bool below_n[W];
+  for (std::size_t j = 0; j < W; ++j) at[j] = static_cast<std::int32_t>(idx[j < n ? j : 0]), below_n[j] = j < n;
+  valid = simd::load_mask_lanes<Arch>(below_n);
   const typename lanes<Arch>::I index = simd::load_int_lanes<Arch>(at);
   simd::RayLanes<Arch> out;
   const float* const o[3] = {r.org_x, r.org_y, r.org_z};
   const float* const d[3] = {r.dir_x, r.dir_y, r.dir_z};
-  for (int a = 0; a < 3; ++a) out.o[a] = simd::gather_lanes<Arch>(o[a], index), out.d[a] = simd::gather_lanes<Arch>(d[a], index);
-  // clamp_tnear and clamp_tfar, keeping a NaN
-  const F big(std::numeric_limits<float>::max());
-  const F tnear = simd::gather_lanes<Arch>(r.tnear, index), tfar = simd::gather_lanes<Arch>(r.tfar, index);
-  out.tnear = simd::select(tnear < simd::negate(big), simd::negate(big), tnear);
-  out.tfar = simd::select(tfar > big, big, tfar);
+  for (int a = 0; a < 3; ++a)
+    out.o[a] = simd::gather_lanes<Arch>(o[a], index), out.d[a] = simd::gather_lanes<Arch>(d[a], index);
+  out.tnear = simd::gather_lanes<Arch>(r.tnear, index), out.tfar = simd::gather_lanes<Arch>(r.tfar, index);
+  clamp_t_lanes<Arch>(out);
   return out;
 }
 

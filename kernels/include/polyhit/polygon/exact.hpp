@@ -180,8 +180,8 @@ struct ExactRule {
       F least(simd::inf);
       for (int i = 0; i < prim.max_count(); ++i)
         least = min(least, prim.slot(i, lx) * px + (prim.slot(i, ly) * py - prim.slot(i, lw)));
-      const F bound = prim(lift) * rd.dk * z.inv + F(2.02f) * z.err * rd.dk + (simd::abs(px) + simd::abs(py)) * F(0x1p-20f) +
-                      m * F(0x1p-21f) + prim(slack) + F(0x1p-126f);
+      const F bound = prim(lift) * rd.dk * z.inv + F(2.02f) * z.err * rd.dk +
+                      (simd::abs(px) + simd::abs(py)) * F(0x1p-20f) + m * F(0x1p-21f) + prim(slack) + F(0x1p-126f);
       const M inside = least > bound;
       accept = live & inside;
       open = simd::and_not(live, inside | (least < simd::negate(bound)));

@@ -146,17 +146,13 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         axis_at[0][j] = ray_at[j] + 4 * ak[j], axis_at[1][j] = ray_at[j] + 4 * ax[j], axis_at[2][j] = ray_at[j] + 4 * ay[j];
       }
       const auto head_field = [&](int f) POLYHIT_REFINE_INLINE { return floats_at<Arch>(head_at, 4 * f); };
-      const auto ray_o = [&](const std::int64_t* at) POLYHIT_REFINE_INLINE { return floats_at<Arch>(at, 0); };
-      const auto ray_d = [&](const std::int64_t* at) POLYHIT_REFINE_INLINE {
-        return floats_at<Arch>(at, std::int64_t(offsetof(simd::ScalarRay, d) - offsetof(simd::ScalarRay, o)));
-      };
+      constexpr auto to_d = std::int64_t(offsetof(simd::ScalarRay, d) - offsetof(simd::ScalarRay, o));
 
       // t: Plane<double> and PlaneBounds, then certified_quotient
       D T = zero, den = zero, T_err = zero, den_err = zero;
       for (int k = 0; k < 3; ++k) {
-        alignas(64) std::int64_t at[L];
-        for (std::size_t j = 0; j < L; ++j) at[j] = ray_at[j] + 4 * k;
-        const D nk = head_field(Rule::nx + k), ck = head_field(Rule::cx + k), ok = ray_o(at), dk = ray_d(at);
+        const D nk = head_field(Rule::nx + k), ck = head_field(Rule::cx + k);
+        const D ok = floats_at<Arch>(ray_at, 4 * k), dk = floats_at<Arch>(ray_at, to_d + 4 * k);
         T = T + nk * (ck - ok), den = den + nk * dk;
         T_err = T_err + xsimd::abs(nk) * xsimd::abs(ck - ok), den_err = den_err + xsimd::abs(nk * dk);
       }
@@ -173,8 +169,10 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
 
       // FanSigns: each vertex projected along d, X = A_{k+1} d_k - A_k d_{k+1}, Y likewise,
       // with bounds ex, ey; D(a, b) = X_a Y_b - Y_a X_b and its bound
-      const D dk = ray_d(axis_at[0]), dx = ray_d(axis_at[1]), dy = ray_d(axis_at[2]);
-      const D o_k = ray_o(axis_at[0]), o_x = ray_o(axis_at[1]), o_y = ray_o(axis_at[2]);
+      const D dk = floats_at<Arch>(axis_at[0], to_d), dx = floats_at<Arch>(axis_at[1], to_d),
+              dy = floats_at<Arch>(axis_at[2], to_d);
+      const D o_k = floats_at<Arch>(axis_at[0], 0), o_x = floats_at<Arch>(axis_at[1], 0),
+              o_y = floats_at<Arch>(axis_at[2], 0);
       const VertexLanes<Arch> vertices(slots, count, ak, ax, ay, Rule::slot_count);
       struct Point {
         D x, y, ex, ey;

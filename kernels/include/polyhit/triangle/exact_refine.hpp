@@ -12,6 +12,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "polyhit/simd/double_lanes.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/prim_record.hpp"
 #include "polyhit/triangle/exact_lane.hpp"
@@ -45,21 +46,29 @@ namespace {
 // midpoint, which is left to round_certified. So is every lane without its bit (zeros,
 // subnormals, infinities, NaN, a midpoint within reach): a set bit changes no answer,
 // only its cost.
+//
+// Each condition is a sign bit or a high bit of one integer word, so the lanes take one
+// test at the end: compares joined by & become a chain of masked compares on AVX-512,
+// which was a third of the polygon refinement's time.
 template <class Arch>
 std::uint32_t certain_lanes(xsimd::batch<double, Arch> x, xsimd::batch<double, Arch> err) {
   using D = xsimd::batch<double, Arch>;
   using U = xsimd::batch<std::uint64_t, Arch>;
-  const D lo = x - err, hi = x + err, alo = xsimd::abs(lo), ahi = xsimd::abs(hi);
-  const D low(0x1p-126), high(static_cast<double>(std::numeric_limits<float>::max()));
-  // lo <= hi, so one sign is lo > 0 or hi < 0 (false for NaN)
-  const auto normal = ((lo > D(0.0)) | (hi < D(0.0))) & (alo >= low) & (alo <= high) & (ahi >= low) & (ahi <= high);
-  const U blo = xsimd::bitwise_cast<U>(alo), bhi = xsimd::bitwise_cast<U>(ahi);
-  const U half(std::uint64_t{1} << 28), below_float(std::uint64_t{0x1fffffff}), zero(std::uint64_t{0});
+  const D lo = x - err, hi = x + err;
+  const U slo = xsimd::bitwise_cast<U>(lo), shi = xsimd::bitwise_cast<U>(hi);
+  const U sign(std::uint64_t{1} << 63), half(std::uint64_t{1} << 28), below_float(std::uint64_t{0x1fffffff});
+  const U blo = slo & ~sign, bhi = shi & ~sign;  // |lo|, |hi| (below 2^63, so differences do not overflow)
+  const U low(std::bit_cast<std::uint64_t>(0x1p-126)),
+      high(std::bit_cast<std::uint64_t>(static_cast<double>(std::numeric_limits<float>::max())));
+  // sign bits: the ends' signs differ; |lo| or |hi| outside [low, high] (NaN too); an end
+  // on a midpoint (its (bits + 2^28) has low 29 bits 0, so their value - 1 is negative)
+  const U glo = blo + half, ghi = bhi + half;
+  const U wrong = (slo ^ shi) | (blo - low) | (high - blo) | (bhi - low) | (high - bhi) |
+                  ((glo & below_float) - U(std::uint64_t{1})) | ((ghi & below_float) - U(std::uint64_t{1}));
   // the same gap: equal bits above the low 29 (a mask, not a shift: GCC 12 warns on
-  // xsimd's AVX-512 shift)
-  const auto one_gap = (((blo + half) ^ (bhi + half)) & ~below_float) == zero;
-  const auto off_midpoints = ((blo & below_float) != half) & ((bhi & below_float) != half);
-  return simd::lane_bits64<Arch>(normal) & simd::lane_bits64<Arch>(one_gap & off_midpoints);
+  // xsimd's AVX-512 shift); below 2^63 where no sign bit above is set
+  const U apart = (glo ^ ghi) & ~below_float;
+  return simd::lane_bits64<Arch>(((wrong & sign) | apart) == U(std::uint64_t{0}));
 }
 
 // exact_arith's Divisor and certified_quotient for a batch: one reciprocal of den~ (within
@@ -105,18 +114,20 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
     const auto has = xsimd::bool_cast(hit_prim);
     const std::uint32_t has_bits = simd::lane_bits<Arch>(has);
     if (!has_bits) return;
-    // rows: o (0..2), d (3..5), v0, v1, v2 (6..14), lane by lane; a lane without a hit
-    // reads triangle 0, and is never taken
-    alignas(64) float rows[15][W];
+    // rows: o (0..2), d (3..5) and v2's z (6), lane by lane; a lane without a hit reads
+    // triangle 0, and is never taken. The other vertex coordinates, the record's first 8
+    // floats, are read record by record (simd::load_transposed8).
+    alignas(64) float rows[7][W];
     alignas(64) std::int32_t at[W];
     simd::store_int_lanes<Arch>(at, prim);
     for (int k = 0; k < 3; ++k) r.o[k].store_aligned(rows[k]), r.d[k].store_aligned(rows[3 + k]);
+    const float* record[W];
+    for (std::size_t j = 0; j < W; ++j) record[j] = head + (has_bits >> j & 1u ? std::size_t(at[j]) : 0) * stride;
     if (head_floats <= std::size_t(std::numeric_limits<std::int32_t>::max())) {
       const I index = xsimd::select(hit_prim, prim, I(0)) * I(static_cast<std::int32_t>(stride));
-      for (int f = 0; f < 9; ++f) simd::gather_lanes<Arch>(head + f, index).store_aligned(rows[6 + f]);
+      simd::gather_lanes<Arch>(head + 8, index).store_aligned(rows[6]);
     } else {
-      for (std::size_t j = 0; j < W; ++j)
-        for (int f = 0; f < 9; ++f) rows[6 + f][j] = head[(has_bits >> j & 1u ? std::size_t(at[j]) : 0) * stride + f];
+      for (std::size_t j = 0; j < W; ++j) rows[6][j] = record[j][8];
     }
     alignas(64) float out[3][W] = {};  // (a half without a hit is never written)
     constexpr double eps = 0x1p-53, det_bound = (7 + 56 * eps) * eps;
@@ -132,15 +143,15 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
       const std::uint32_t lanes_here = has_bits >> h & ((1u << L) - 1u);
       if (!lanes_here) continue;
       // lanes h .. h + L - 1 of a row, widened (exactly) to doubles
-      const auto row = [&](int f) {
-        alignas(64) double x[L];
-        for (std::size_t j = 0; j < L; ++j) x[j] = double(rows[f][h + j]);
-        return D::load_aligned(x);
-      };
+      const auto row = [&](int f) { return simd::widen_floats<Arch>(rows[f] + h); };
+      D first8[8];  // v0, v1 and v2's x, y
+      simd::load_transposed8<Arch>(record + h, first8);
+      const D vertex[3][3] = {{first8[0], first8[1], first8[2]}, {first8[3], first8[4], first8[5]},
+                              {first8[6], first8[7], row(6)}};
       D o[3], d[3], a[3][3], e1[3], e2[3];
       for (int k = 0; k < 3; ++k) {
         o[k] = row(k), d[k] = row(3 + k);
-        const D v0 = row(6 + k), v1 = row(9 + k), v2 = row(12 + k);
+        const D v0 = vertex[0][k], v1 = vertex[1][k], v2 = vertex[2][k];
         a[0][k] = v0 - o[k], a[1][k] = v1 - o[k], a[2][k] = v2 - o[k];
         e1[k] = v1 - v0, e2[k] = v2 - v0;
       }
@@ -159,8 +170,7 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
         sure &= certain_lanes<Arch>(x, e);
       }
       // every lane (the lanes without a hit are restored below)
-      for (int c = 0; c < 3; ++c)
-        for (std::size_t j = 0; j < L; ++j) out[c][h + j] = static_cast<float>(q[c][j]);
+      for (int c = 0; c < 3; ++c) simd::store_narrowed<Arch>(D::load_aligned(q[c]), out[c] + h);
       // the rest: the scalar certificate, else refine itself (GMP where it must)
       for (std::uint32_t rest = lanes_here & ~sure; rest; rest &= rest - 1) {
         const std::size_t j = std::size_t(std::countr_zero(rest)), i = h + j;
@@ -169,7 +179,7 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
           continue;
         const simd::ScalarRay ray{{rows[0][i], rows[1][i], rows[2][i]}, {rows[3][i], rows[4][i], rows[5][i]}, 0.f,
                                     0.f};
-        exact_lane::refine(ray, head + std::size_t(at[i]) * stride, out[0][i], out[1][i], out[2][i]);
+        exact_lane::refine(ray, record[i], out[0][i], out[1][i], out[2][i]);
       }
     }
     t = xsimd::select(has, simd::load_lanes<Arch>(out[0]), t);

@@ -96,8 +96,9 @@ struct DivisorLanes {
 // never tnear or tfar): lane j with prim[j] >= 0 hit the triangle
 // whose fields (Exact::Field, the vertices first) start at head + prim[j] * stride, and its
 // t, u, v become the correctly rounded ones; the other lanes keep theirs. The vertices are
-// gathered and the lanes widened to doubles in SIMD. (head_floats: the floats at head; the
-// gathers' 32-bit indices must reach them all, else lane by lane.)
+// loaded record by record and transposed, and the lanes widened to doubles, in SIMD.
+// (head_floats: the floats at head; the gather of v2's z takes 32-bit indices, which must
+// reach them all, else it goes lane by lane.)
 template <class Arch>
 void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I prim, const float* head,
                    std::size_t head_floats, std::size_t stride, typename simd::lanes<Arch>::F& t,

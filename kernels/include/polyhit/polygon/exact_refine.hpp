@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "polyhit/polygon/exact_lane.hpp"
+#include "polyhit/simd/double_lanes.hpp"
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/prim_record.hpp"
 #include "polyhit/triangle/exact_refine.hpp"
@@ -24,32 +25,6 @@
 #define POLYHIT_REFINE_INLINE __attribute__((always_inline))
 
 namespace polyhit::polygon {
-
-// The floats at the lanes' byte addresses, as doubles, by one gather (AVX2, AVX-512; a
-// template, so that each ISA's TU has its own: simd/lanes.hpp).
-template <class Arch, class Addresses>
-xsimd::batch<double, Arch> gather_addresses(Addresses a) {
-  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)  // (masked: GCC 12 warns on the plain forms' undefined sources)
-    return _mm512_maskz_cvtps_pd(0xff, _mm512_mask_i64gather_ps(_mm256_setzero_ps(), 0xff, a, nullptr, 1));
-  else
-    return _mm256_cvtps_pd(_mm256_i64gather_ps(static_cast<const float*>(nullptr), a, 1));
-}
-
-// Lane j of the result: the float at byte address at[j] + offset, as a double.
-template <class Arch>
-xsimd::batch<double, Arch> floats_at(const std::int64_t* at, std::int64_t offset) {
-  using D = xsimd::batch<double, Arch>;
-  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
-    return gather_addresses<Arch>(_mm512_maskz_add_epi64(0xff, _mm512_load_si512(at), _mm512_set1_epi64(offset)));
-  } else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) {
-    const __m256i a = _mm256_load_si256(reinterpret_cast<const __m256i*>(at));
-    return gather_addresses<Arch>(_mm256_add_epi64(a, _mm256_set1_epi64x(offset)));
-  } else {
-    alignas(64) double x[D::size];
-    for (std::size_t j = 0; j < D::size; ++j) x[j] = *reinterpret_cast<const float*>(at[j] + offset);
-    return D::load_aligned(x);
-  }
-}
 
 // Lane j's vertex min(i, count_j - 1), its coordinates in the order of lane j's axes.
 template <class Arch>
@@ -75,19 +50,19 @@ struct VertexLanes {
       const __m512i v = _mm512_maskz_min_epi64(0xff, _mm512_set1_epi64(i), _mm512_load_si512(last));
       const __m512i at = _mm512_maskz_mullo_epi64(0xff, v, _mm512_set1_epi64(stride));
       for (int c = 0; c < 3; ++c)
-        out[c] = gather_addresses<Arch>(_mm512_maskz_add_epi64(0xff, at, _mm512_load_si512(address[c])));
+        out[c] = simd::gather_addresses<Arch>(_mm512_maskz_add_epi64(0xff, at, _mm512_load_si512(address[c])));
     } else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) {
       const __m256i n = _mm256_load_si256(reinterpret_cast<const __m256i*>(last)), iv = _mm256_set1_epi64x(i);
       const __m256i v = _mm256_blendv_epi8(iv, n, _mm256_cmpgt_epi64(iv, n));  // min(i, last)
       const __m256i at = _mm256_mul_epu32(v, _mm256_set1_epi64x(stride));     // both below 2^32
       for (int c = 0; c < 3; ++c)
-        out[c] = gather_addresses<Arch>(
+        out[c] = simd::gather_addresses<Arch>(
             _mm256_add_epi64(at, _mm256_load_si256(reinterpret_cast<const __m256i*>(address[c]))));
     } else {
       for (int c = 0; c < 3; ++c) {
         alignas(64) std::int64_t at[L];
         for (std::size_t j = 0; j < L; ++j) at[j] = address[c][j] + std::min<std::int64_t>(i, last[j]) * stride;
-        out[c] = floats_at<Arch>(at, 0);
+        out[c] = simd::floats_at<Arch>(at, 0);
       }
     }
   }
@@ -145,14 +120,14 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
         ray_at[j] = std::int64_t(reinterpret_cast<std::uintptr_t>(o[j]));
         axis_at[0][j] = ray_at[j] + 4 * ak[j], axis_at[1][j] = ray_at[j] + 4 * ax[j], axis_at[2][j] = ray_at[j] + 4 * ay[j];
       }
-      const auto head_field = [&](int f) POLYHIT_REFINE_INLINE { return floats_at<Arch>(head_at, 4 * f); };
+      const auto head_field = [&](int f) POLYHIT_REFINE_INLINE { return simd::floats_at<Arch>(head_at, 4 * f); };
       constexpr auto to_d = std::int64_t(offsetof(simd::ScalarRay, d) - offsetof(simd::ScalarRay, o));
 
       // t: Plane<double> and PlaneBounds, then certified_quotient
       D T = zero, den = zero, T_err = zero, den_err = zero;
       for (int k = 0; k < 3; ++k) {
         const D nk = head_field(Rule::nx + k), ck = head_field(Rule::cx + k);
-        const D ok = floats_at<Arch>(ray_at, 4 * k), dk = floats_at<Arch>(ray_at, to_d + 4 * k);
+        const D ok = simd::floats_at<Arch>(ray_at, 4 * k), dk = simd::floats_at<Arch>(ray_at, to_d + 4 * k);
         T = T + nk * (ck - ok), den = den + nk * dk;
         T_err = T_err + xsimd::abs(nk) * xsimd::abs(ck - ok), den_err = den_err + xsimd::abs(nk * dk);
       }
@@ -169,10 +144,10 @@ void refine_lanes(std::size_t n, const exact_lane::Ray* rays, const simd::PrimRe
 
       // FanSigns: each vertex projected along d, X = A_{k+1} d_k - A_k d_{k+1}, Y likewise,
       // with bounds ex, ey; D(a, b) = X_a Y_b - Y_a X_b and its bound
-      const D dk = floats_at<Arch>(axis_at[0], to_d), dx = floats_at<Arch>(axis_at[1], to_d),
-              dy = floats_at<Arch>(axis_at[2], to_d);
-      const D o_k = floats_at<Arch>(axis_at[0], 0), o_x = floats_at<Arch>(axis_at[1], 0),
-              o_y = floats_at<Arch>(axis_at[2], 0);
+      const D dk = simd::floats_at<Arch>(axis_at[0], to_d), dx = simd::floats_at<Arch>(axis_at[1], to_d),
+              dy = simd::floats_at<Arch>(axis_at[2], to_d);
+      const D o_k = simd::floats_at<Arch>(axis_at[0], 0), o_x = simd::floats_at<Arch>(axis_at[1], 0),
+              o_y = simd::floats_at<Arch>(axis_at[2], 0);
       const VertexLanes<Arch> vertices(slots, count, ak, ax, ay, Rule::slot_count);
       struct Point {
         D x, y, ex, ey;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 #include <xsimd/xsimd.hpp>
@@ -66,10 +67,9 @@ void load_transposed8(const float* const* record, xsimd::batch<double, Arch> (&o
     // records 0..3 in its low half and field f + 4 in its high half, and s[4 + f] the same
     // of records 4..7 (AVX-512)
     static_assert(L == 4 || L == 8);
-    constexpr std::size_t R = L;
-    __m256 r[R], s[R];
-    for (std::size_t j = 0; j < R; ++j) r[j] = _mm256_loadu_ps(record[j]);
-    for (std::size_t q = 0; q < R; q += 4) {
+    __m256 r[L], s[L];
+    for (std::size_t j = 0; j < L; ++j) r[j] = _mm256_loadu_ps(record[j]);
+    for (std::size_t q = 0; q < L; q += 4) {
       const __m256 t0 = _mm256_unpacklo_ps(r[q], r[q + 1]), t1 = _mm256_unpackhi_ps(r[q], r[q + 1]);
       const __m256 t2 = _mm256_unpacklo_ps(r[q + 2], r[q + 3]), t3 = _mm256_unpackhi_ps(r[q + 2], r[q + 3]);
       s[q] = _mm256_shuffle_ps(t0, t2, 0x44), s[q + 1] = _mm256_shuffle_ps(t0, t2, 0xee);
@@ -96,6 +96,41 @@ void load_transposed8(const float* const* record, xsimd::batch<double, Arch> (&o
       for (std::size_t j = 0; j < L; ++j) x[j] = double(record[j][f]);
       out[f] = D::load_aligned(x);
     }
+  }
+}
+
+// The floats at the lanes' byte addresses, as doubles, by one gather (AVX2, AVX-512 only).
+template <class Arch, class Addresses>
+xsimd::batch<double, Arch> gather_addresses([[maybe_unused]] Addresses a) {  // (unused where no branch is compiled)
+  static_assert(std::is_base_of_v<xsimd::avx512f, Arch> || std::is_base_of_v<xsimd::avx2, Arch>);
+#if defined(__AVX512F__)
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)  // (masked: GCC 12 warns on the plain forms' undefined sources)
+    return _mm512_maskz_cvtps_pd(0xff, _mm512_mask_i64gather_ps(_mm256_setzero_ps(), 0xff, a, nullptr, 1));
+#endif
+#if defined(__AVX2__)
+  if constexpr (std::is_base_of_v<xsimd::avx2, Arch>)
+    return _mm256_cvtps_pd(_mm256_i64gather_ps(static_cast<const float*>(nullptr), a, 1));
+#endif
+}
+
+// Lane j of the result: the float at byte address at[j] + offset, as a double.
+template <class Arch>
+xsimd::batch<double, Arch> floats_at(const std::int64_t* at, std::int64_t offset) {
+  using D = xsimd::batch<double, Arch>;
+#if defined(__AVX512F__)
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)
+    return gather_addresses<Arch>(_mm512_maskz_add_epi64(0xff, _mm512_load_si512(at), _mm512_set1_epi64(offset)));
+#endif
+#if defined(__AVX2__)
+  if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) {
+    const __m256i a = _mm256_load_si256(reinterpret_cast<const __m256i*>(at));
+    return gather_addresses<Arch>(_mm256_add_epi64(a, _mm256_set1_epi64x(offset)));
+  }
+#endif
+  if constexpr (!std::is_base_of_v<xsimd::avx512f, Arch> && !std::is_base_of_v<xsimd::avx2, Arch>) {
+    alignas(64) double x[D::size];
+    for (std::size_t j = 0; j < D::size; ++j) x[j] = *reinterpret_cast<const float*>(at[j] + offset);
+    return D::load_aligned(x);
   }
 }
 

@@ -169,9 +169,8 @@ void refine_packet(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::I 
         const auto [x, e] = by(nums[c], errs[c]);
         x.store_aligned(q[c]), e.store_aligned(err[c]);
         sure &= certain_lanes<Arch>(x, e);
+        simd::store_narrowed<Arch>(x, out[c] + h);  // every lane (those without a hit are restored below)
       }
-      // every lane (the lanes without a hit are restored below)
-      for (int c = 0; c < 3; ++c) simd::store_narrowed<Arch>(D::load_aligned(q[c]), out[c] + h);
       // the rest: the scalar certificate, else refine itself (GMP where it must)
       for (std::uint32_t rest = lanes_here & ~sure; rest; rest &= rest - 1) {
         const std::size_t j = std::size_t(std::countr_zero(rest)), i = h + j;

@@ -47,42 +47,62 @@ struct CullSegment {
 }  // namespace
 
 // One ray against W block boxes at once (the blocks model's flat list).
+//
+// The slab test of simd/slab.hpp, arranged for a short dependency chain: with the sign of
+// each 1/d known, the plane the ray enters a slab by (lo for d > 0, hi for d < 0) is
+// known, so near and far need no compare; and since the widening is monotone, the
+// largest widened near is the widened largest near (the same float), so it is applied
+// once after the maximum, and once after the minimum of the fars.
 template <class Arch>
 struct RayBoxes {
   using F = typename lanes<Arch>::F;
   using M = typename lanes<Arch>::M;
   F o[3], inv[3], pad;
-  bool exact_zero[3], skip[3];
+  F near_pad[3], far_pad[3];  // -pad on a lo plane, +pad on a hi plane
+  int near_row[3], far_row[3];
+  int sloped[3], n_sloped = 0;  // the axes with a slab (the others: exact_zero, or skipped)
+  bool exact_zero[3];
 
   RayBoxes(const RayView& r, std::size_t i) {
     const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
     const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
-    pad = F(max_abs3(org[0], org[1], org[2]) * box_pad);
+    const float p = max_abs3(org[0], org[1], org[2]) * box_pad;
+    pad = F(p);
     for (int a = 0; a < 3; ++a) {
       o[a] = F(org[a]);
       exact_zero[a] = dir[a] == 0.f;
-      skip[a] = !exact_zero[a] && simd::abs(dir[a]) < 0x1p-100f;
-      inv[a] = F(exact_zero[a] || skip[a] ? 0.f : 1.f / dir[a]);
+      // a component below 2^-100 (whose reciprocal could overflow) leaves its slab out
+      const bool skip = !exact_zero[a] && simd::abs(dir[a]) < 0x1p-100f;
+      const float v = exact_zero[a] || skip ? 0.f : 1.f / dir[a];
+      inv[a] = F(v);
+      if (exact_zero[a] || skip) continue;
+      sloped[n_sloped++] = a;
+      // ((lo - pad) - o) / d <= ((hi + pad) - o) / d exactly when d > 0 (rounding is monotone)
+      near_row[a] = v > 0.f ? a : 3 + a, far_row[a] = v > 0.f ? 3 + a : a;
+      near_pad[a] = F(v > 0.f ? -p : p), far_pad[a] = F(v > 0.f ? p : -p);
     }
   }
 
   // Boxes g .. g+W-1 that the segment [tlo, thi] may meet.
   M test(const Blocks& B, std::size_t g, float tlo, float thi) const {
-    F tmin(tlo), tmax(thi);
-    M hit = tmin <= tmax;
-    for (int a = 0; a < 3; ++a) {
-      if (skip[a]) continue;
-      const F lo = simd::load_lanes<Arch>(B.box[a].data() + g) - pad;
-      const F hi = simd::load_lanes<Arch>(B.box[3 + a].data() + g) + pad;
-      if (exact_zero[a]) {
-        hit = hit & (lo <= o[a]) & (o[a] <= hi);
-        continue;
-      }
-      const F t0 = (lo - o[a]) * inv[a], t1 = (hi - o[a]) * inv[a];
-      const auto [enter, leave] = simd::widened_slab<Arch>(t0, t1);
-      tmin = simd::select(enter > tmin, enter, tmin);
-      tmax = simd::select(leave < tmax, leave, tmax);
+    const auto row = [&](int k) { return simd::load_lanes<Arch>(B.box[k].data() + g); };
+    M hit = F(tlo) <= F(thi);
+    // (max and min take the second operand unless the first is greater (smaller), as the
+    // selects of simd/slab.hpp do; nothing here is NaN)
+    const auto near_t = [&](int a) { return ((row(near_row[a]) + near_pad[a]) - o[a]) * inv[a]; };
+    const auto far_t = [&](int a) { return ((row(far_row[a]) + far_pad[a]) - o[a]) * inv[a]; };
+    F near, far;
+    if (n_sloped == 3) [[likely]] {
+      near = simd::max(simd::max(near_t(0), near_t(1)), near_t(2));
+      far = simd::min(simd::min(far_t(0), far_t(1)), far_t(2));
+    } else {
+      for (int a = 0; a < 3; ++a)
+        if (exact_zero[a]) hit = hit & (row(a) - pad <= o[a]) & (o[a] <= row(3 + a) + pad);
+      near = F(-simd::inf), far = F(simd::inf);
+      for (int k = 0; k < n_sloped; ++k) near = simd::max(near_t(sloped[k]), near), far = simd::min(far_t(sloped[k]), far);
     }
+    const F tmin = simd::max(simd::widened_enter<Arch>(near), F(tlo));
+    const F tmax = simd::min(simd::widened_leave<Arch>(far), F(thi));
     return hit & (tmin <= tmax);
   }
 };

@@ -14,13 +14,25 @@ struct SlabSpan {
   typename lanes<Arch>::F enter, leave;
 };
 
+// The widening of one end, t (1 - 2^-20) for t > 0 and t (1 + 2^-20) below: the smaller
+// of the two products (the larger, for a leave), the same floats as a select on t's
+// sign but without its compare on the way. Monotone in t, so the widened maximum of
+// several entries is the maximum of the widened ones.
+template <class Arch>
+typename lanes<Arch>::F widened_enter(typename lanes<Arch>::F t) {
+  using F = typename lanes<Arch>::F;
+  return min(t * F(1.f - 0x1p-20f), t * F(1.f + 0x1p-20f));
+}
+template <class Arch>
+typename lanes<Arch>::F widened_leave(typename lanes<Arch>::F t) {
+  using F = typename lanes<Arch>::F;
+  return max(t * F(1.f + 0x1p-20f), t * F(1.f - 0x1p-20f));
+}
+
 template <class Arch>
 SlabSpan<Arch> widened_slab(typename lanes<Arch>::F t0, typename lanes<Arch>::F t1) {
-  using F = typename lanes<Arch>::F;
   const auto ascending = t0 < t1;
-  const F near = select(ascending, t0, t1), far = select(ascending, t1, t0), zero(0.f);
-  const F down(1.f - 0x1p-20f), up(1.f + 0x1p-20f);
-  return {near * select(near > zero, down, up), far * select(far > zero, up, down)};
+  return {widened_enter<Arch>(select(ascending, t0, t1)), widened_leave<Arch>(select(ascending, t1, t0))};
 }
 
 }  // namespace polyhit::simd

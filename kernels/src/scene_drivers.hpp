@@ -58,16 +58,14 @@ struct RayBoxes {
   using F = typename lanes<Arch>::F;
   using M = typename lanes<Arch>::M;
   F o[3], inv[3], pad;
-  F near_pad[3], far_pad[3];  // -pad on a lo plane, +pad on a hi plane
-  int near_row[3], far_row[3];
+  M enters_lo[3];  // d > 0: the slab is entered by its lo plane
   int sloped[3], n_sloped = 0;  // the axes with a slab (the others: exact_zero, or skipped)
   bool exact_zero[3];
 
   RayBoxes(const RayView& r, std::size_t i) {
     const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
     const float dir[3] = {r.dir_x[i], r.dir_y[i], r.dir_z[i]};
-    const float p = max_abs3(org[0], org[1], org[2]) * box_pad;
-    pad = F(p);
+    pad = F(max_abs3(org[0], org[1], org[2]) * box_pad);
     for (int a = 0; a < 3; ++a) {
       o[a] = F(org[a]);
       exact_zero[a] = dir[a] == 0.f;
@@ -77,9 +75,8 @@ struct RayBoxes {
       inv[a] = F(v);
       if (exact_zero[a] || skip) continue;
       sloped[n_sloped++] = a;
-      // ((lo - pad) - o) / d <= ((hi + pad) - o) / d exactly when d > 0 (rounding is monotone)
-      near_row[a] = v > 0.f ? a : 3 + a, far_row[a] = v > 0.f ? 3 + a : a;
-      near_pad[a] = F(v > 0.f ? -p : p), far_pad[a] = F(v > 0.f ? p : -p);
+      // ((lo - pad) - o) / d <= ((hi + pad) - o) / d when d > 0 (rounding is monotone)
+      enters_lo[a] = M(v > 0.f);
     }
   }
 
@@ -87,19 +84,28 @@ struct RayBoxes {
   M test(const Blocks& B, std::size_t g, float tlo, float thi) const {
     const auto row = [&](int k) { return simd::load_lanes<Arch>(B.box[k].data() + g); };
     M hit = F(tlo) <= F(thi);
-    // (max and min take the second operand unless the first is greater (smaller), as the
-    // selects of simd/slab.hpp do; nothing here is NaN)
-    const auto near_t = [&](int a) { return ((row(near_row[a]) + near_pad[a]) - o[a]) * inv[a]; };
-    const auto far_t = [&](int a) { return ((row(far_row[a]) + far_pad[a]) - o[a]) * inv[a]; };
+    // (the planes by a select on the ray's sign, not by a row index, so that the rows'
+    // loads wait on nothing; max and min take the second operand unless the first is
+    // greater (smaller), as simd/slab.hpp's selects do, and nothing here is NaN)
+    F tn[3], tf[3];
+    const auto slab = [&](int a) {
+      const F lo = row(a) - pad, hi = row(3 + a) + pad;
+      tn[a] = (simd::select(enters_lo[a], lo, hi) - o[a]) * inv[a];
+      tf[a] = (simd::select(enters_lo[a], hi, lo) - o[a]) * inv[a];
+    };
     F near, far;
     if (n_sloped == 3) [[likely]] {
-      near = simd::max(simd::max(near_t(0), near_t(1)), near_t(2));
-      far = simd::min(simd::min(far_t(0), far_t(1)), far_t(2));
+      slab(0), slab(1), slab(2);
+      near = simd::max(simd::max(tn[0], tn[1]), tn[2]);
+      far = simd::min(simd::min(tf[0], tf[1]), tf[2]);
     } else {
       for (int a = 0; a < 3; ++a)
         if (exact_zero[a]) hit = hit & (row(a) - pad <= o[a]) & (o[a] <= row(3 + a) + pad);
       near = F(-simd::inf), far = F(simd::inf);
-      for (int k = 0; k < n_sloped; ++k) near = simd::max(near_t(sloped[k]), near), far = simd::min(far_t(sloped[k]), far);
+      for (int k = 0; k < n_sloped; ++k) {
+        const int a = sloped[k];
+        slab(a), near = simd::max(tn[a], near), far = simd::min(tf[a], far);
+      }
     }
     const F tmin = simd::max(simd::widened_enter<Arch>(near), F(tlo));
     const F tmax = simd::min(simd::widened_leave<Arch>(far), F(thi));

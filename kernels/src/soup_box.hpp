@@ -25,6 +25,7 @@ struct PacketBoxes {
   static constexpr bool depth = DepthRule<Method>::prunes;
   F o[3], inv[3], pad;
   M flat[3], slab[3];
+  M ascending[3];  // 1/d > 0: the slab is entered by its lo plane ((lo - o) / d <= (hi - o) / d)
   F rel = F(0.f), scale = F(0.f);  // the depth margin of each lane (depth_rule.hpp), in units of t
   F tnear, tfar;      // the segment searched: [tnear, tfar] past the margins
   F tfar_ray;         // the ray's own tfar, which a closer hit replaces (limit)
@@ -48,6 +49,7 @@ struct PacketBoxes {
       flat[a] = r.d[a] == zero;
       slab[a] = mask_not(flat[a] | (abs(r.d[a]) < F(0x1p-100f)));
       inv[a] = F(1.f) / select(slab[a], r.d[a], F(1.f));
+      ascending[a] = inv[a] > zero;
       inv_d = select(slab[a] & (abs(inv[a]) < inv_d), abs(inv[a]), inv_d);
     }
     tfar_ray = r.tfar;
@@ -68,18 +70,26 @@ struct PacketBoxes {
     else return above(simd::select(best_t < tfar_ray, best_t, tfar_ray));
   }
 
-  // The lanes of `valid` whose ray may reach the box [lo, hi] before `seg_far`.
+  // The lanes of `valid` whose ray may reach the box [lo, hi] before `seg_far`. (As the
+  // one-ray test, scene_drivers.hpp's RayBoxes: each lane's entry plane by the sign of its
+  // 1/d, the slabs joined by max and min, and one widening after them; the same floats as
+  // widening each slab, since the widening is monotone.)
   M reach(M valid, const float* lo_, const float* hi_, F seg_far) const {
     using simd::select;
-    F tmin = tnear, tmax = seg_far;
+    F near[3], far[3];
     M in = valid;
     for (int a = 0; a < 3; ++a) {
       const F lo = F(lo_[a]) - pad, hi = F(hi_[a]) + pad;
       in = simd::and_not(in, simd::and_not(flat[a], (lo <= o[a]) & (o[a] <= hi)));
-      const auto [enter, leave] = simd::widened_slab<Arch>((lo - o[a]) * inv[a], (hi - o[a]) * inv[a]);
-      tmin = select(slab[a] & (enter > tmin), enter, tmin);
-      tmax = select(slab[a] & (leave < tmax), leave, tmax);
+      const F t0 = (lo - o[a]) * inv[a], t1 = (hi - o[a]) * inv[a];
+      // a lane without this slab takes the whole line
+      near[a] = select(slab[a], select(ascending[a], t0, t1), F(-simd::inf));
+      far[a] = select(slab[a], select(ascending[a], t1, t0), F(simd::inf));
     }
+    const F enter = simd::max(simd::max(near[0], near[1]), near[2]);
+    const F leave = simd::min(simd::min(far[0], far[1]), far[2]);
+    const F tmin = simd::max(simd::widened_enter<Arch>(enter), tnear);
+    const F tmax = simd::min(simd::widened_leave<Arch>(leave), seg_far);
     return in & (tmin <= tmax);
   }
   M reach(M valid, const float* lo, const float* hi) const { return reach(valid, lo, hi, tfar); }

@@ -206,7 +206,10 @@ void bvh_trace(const EmbreeBvh& bvh, LeafFn leaf, void* state, const float org[3
       if (org[a] < bvh.lo[a] || org[a] > bvh.hi[a]) return;
       continue;
     }
-    const double t0 = (bvh.lo[a] - org[a]) / dir[a], t1 = (bvh.hi[a] - org[a]) / dir[a];
+    // (one division per axis: the reciprocal's rounding adds one ulp of double, which the
+    // pad dwarfs as it does the others)
+    const double inv = 1.0 / dir[a];
+    const double t0 = (bvh.lo[a] - org[a]) * inv, t1 = (bvh.hi[a] - org[a]) * inv;
     enter = std::max(enter, std::min(t0, t1));
     leave = std::min(leave, std::max(t0, t1));
   }

@@ -145,9 +145,10 @@ class LazyTracer {
 
   bool done() const { return tracer_ && tracer_->any; }                   // any hit found
   float best_t() const { return tracer_ ? tracer_->best_t : simd::inf; }  // closest hit so far
-  bool test_block(std::size_t b) {  // true when it gave a hit (any hit) or a closer one
+  bool test_block(std::size_t b) { return test_block_apart(get(), b); }  // true when it gave a hit (any hit) or a closer one
+  Tracer& get() {
     if (!tracer_) tracer_ = new (storage_) Tracer(job_, blocks_, ray_, key_), give_queue(*tracer_, queue_);
-    return test_block_apart(*tracer_, b);
+    return *tracer_;
   }
   void write() const {
     if (tracer_) tracer_->write(job_, ray_);
@@ -353,9 +354,11 @@ struct EmbreeLeaf {
   LazyTracer<Tracer>& tracer;
   const Segment& segment;
 
-  static void call(void* state, unsigned block, float& tfar, float shift) {
+  // (the block's test inlined here, where it has its one call site: Embree's callback
+  // is a call of its own already)
+  POLYHIT_FLATTEN static void call(void* state, unsigned block, float& tfar, float shift) {
     auto& self = *static_cast<EmbreeLeaf*>(state);
-    if (!self.tracer.test_block(block)) return;
+    if (!self.tracer.get().test_block(block)) return;
     if constexpr (Tracer::any_hit) tfar = -simd::inf;  // Embree's signal: occluded, stop
     else if constexpr (Segment::depth) {
       const float limit = self.segment.limit(self.tracer.best_t()) - shift;

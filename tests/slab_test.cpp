@@ -51,15 +51,18 @@ TEST(Slab, WideningIsMonotoneSoItMayFollowTheMaximum) {
     ASSERT_LE(simd::widened_enter<Arch>(v[i - 1]), simd::widened_enter<Arch>(v[i])) << v[i - 1] << " " << v[i];
     ASSERT_LE(simd::widened_leave<Arch>(v[i - 1]), simd::widened_leave<Arch>(v[i])) << v[i - 1] << " " << v[i];
   }
-  // the box tests' form: widen(max of three) is max of widen(each)
+  // the box tests' form (joined_span): the widened largest of three entries is the
+  // largest of the widened entries, and likewise for the exits
   std::mt19937 rng(11);
   std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
   for (int i = 0; i < 100000; ++i) {
-    const float a = v[pick(rng)], b = v[pick(rng)], c = v[pick(rng)];
-    const float once = simd::widened_enter<Arch>(simd::max(simd::max(a, b), c));
-    const float each = simd::max(simd::max(simd::widened_enter<Arch>(a), simd::widened_enter<Arch>(b)),
-                                 simd::widened_enter<Arch>(c));
-    ASSERT_EQ(once, each) << a << " " << b << " " << c;
+    const float t[3] = {v[pick(rng)], v[pick(rng)], v[pick(rng)]};
+    const auto span = simd::joined_span<Arch>(t, t, -simd::inf, simd::inf);
+    float enter = -simd::inf, leave = simd::inf;
+    for (const float x : t)
+      enter = simd::max(simd::widened_enter<Arch>(x), enter), leave = simd::min(simd::widened_leave<Arch>(x), leave);
+    ASSERT_EQ(span.enter, enter) << t[0] << " " << t[1] << " " << t[2];
+    ASSERT_EQ(span.leave, leave) << t[0] << " " << t[1] << " " << t[2];
   }
 }
 

@@ -50,17 +50,15 @@ struct CullSegment {
 //
 // The slab test of simd/slab.hpp, arranged for a short dependency chain: with the sign of
 // each 1/d known, the plane the ray enters a slab by (lo for d > 0, hi for d < 0) is
-// known, so near and far need no compare; and since the widening is monotone, the
-// largest widened near is the widened largest near (the same float), so it is applied
-// once after the maximum, and once after the minimum of the fars.
+// known, so near and far need no compare, and the slabs are joined before the one
+// widening (joined_span).
 template <class Arch>
 struct RayBoxes {
   using F = typename lanes<Arch>::F;
   using M = typename lanes<Arch>::M;
   F o[3], inv[3], pad;
   M enters_lo[3];  // d > 0: the slab is entered by its lo plane
-  int sloped[3], n_sloped = 0;  // the axes with a slab (the others: exact_zero, or skipped)
-  bool exact_zero[3];
+  bool exact_zero[3], skip[3];
 
   RayBoxes(const RayView& r, std::size_t i) {
     const float org[3] = {r.org_x[i], r.org_y[i], r.org_z[i]};
@@ -70,11 +68,9 @@ struct RayBoxes {
       o[a] = F(org[a]);
       exact_zero[a] = dir[a] == 0.f;
       // a component below 2^-100 (whose reciprocal could overflow) leaves its slab out
-      const bool skip = !exact_zero[a] && simd::abs(dir[a]) < 0x1p-100f;
-      const float v = exact_zero[a] || skip ? 0.f : 1.f / dir[a];
+      skip[a] = !exact_zero[a] && simd::abs(dir[a]) < 0x1p-100f;
+      const float v = exact_zero[a] || skip[a] ? 0.f : 1.f / dir[a];
       inv[a] = F(v);
-      if (exact_zero[a] || skip) continue;
-      sloped[n_sloped++] = a;
       // ((lo - pad) - o) / d <= ((hi + pad) - o) / d when d > 0 (rounding is monotone)
       enters_lo[a] = M(v > 0.f);
     }
@@ -82,33 +78,22 @@ struct RayBoxes {
 
   // Boxes g .. g+W-1 that the segment [tlo, thi] may meet.
   M test(const Blocks& B, std::size_t g, float tlo, float thi) const {
-    const auto row = [&](int k) { return simd::load_lanes<Arch>(B.box[k].data() + g); };
     M hit = F(tlo) <= F(thi);
-    // (the planes by a select on the ray's sign, not by a row index, so that the rows'
-    // loads wait on nothing; max and min take the second operand unless the first is
-    // greater (smaller), as simd/slab.hpp's selects do, and nothing here is NaN)
-    F tn[3], tf[3];
-    const auto slab = [&](int a) {
-      const F lo = row(a) - pad, hi = row(3 + a) + pad;
-      tn[a] = (simd::select(enters_lo[a], lo, hi) - o[a]) * inv[a];
-      tf[a] = (simd::select(enters_lo[a], hi, lo) - o[a]) * inv[a];
-    };
-    F near, far;
-    if (n_sloped == 3) [[likely]] {
-      slab(0), slab(1), slab(2);
-      near = simd::max(simd::max(tn[0], tn[1]), tn[2]);
-      far = simd::min(simd::min(tf[0], tf[1]), tf[2]);
-    } else {
-      for (int a = 0; a < 3; ++a)
-        if (exact_zero[a]) hit = hit & (row(a) - pad <= o[a]) & (o[a] <= row(3 + a) + pad);
-      near = F(-simd::inf), far = F(simd::inf);
-      for (int k = 0; k < n_sloped; ++k) {
-        const int a = sloped[k];
-        slab(a), near = simd::max(tn[a], near), far = simd::min(tf[a], far);
+    F near[3], far[3];
+    for (int a = 0; a < 3; ++a) {
+      // (the planes by a select on the ray's sign, not by a row index, so that the rows'
+      // loads wait on nothing)
+      const F lo = simd::load_lanes<Arch>(B.box[a].data() + g) - pad;
+      const F hi = simd::load_lanes<Arch>(B.box[3 + a].data() + g) + pad;
+      if (exact_zero[a] || skip[a]) [[unlikely]] {
+        if (exact_zero[a]) hit = hit & (lo <= o[a]) & (o[a] <= hi);
+        near[a] = F(-simd::inf), far[a] = F(simd::inf);
+        continue;
       }
+      near[a] = (simd::select(enters_lo[a], lo, hi) - o[a]) * inv[a];
+      far[a] = (simd::select(enters_lo[a], hi, lo) - o[a]) * inv[a];
     }
-    const F tmin = simd::max(simd::widened_enter<Arch>(near), F(tlo));
-    const F tmax = simd::min(simd::widened_leave<Arch>(far), F(thi));
+    const auto [tmin, tmax] = simd::joined_span<Arch>(near, far, F(tlo), F(thi));
     return hit & (tmin <= tmax);
   }
 };

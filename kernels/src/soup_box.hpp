@@ -25,7 +25,7 @@ struct PacketBoxes {
   static constexpr bool depth = DepthRule<Method>::prunes;
   F o[3], inv[3], pad;
   M flat[3], slab[3];
-  M ascending[3];  // 1/d > 0: the slab is entered by its lo plane ((lo - o) / d <= (hi - o) / d)
+  M enters_lo[3];  // 1/d > 0: the slab is entered by its lo plane ((lo - o) / d <= (hi - o) / d)
   F rel = F(0.f), scale = F(0.f);  // the depth margin of each lane (depth_rule.hpp), in units of t
   F tnear, tfar;      // the segment searched: [tnear, tfar] past the margins
   F tfar_ray;         // the ray's own tfar, which a closer hit replaces (limit)
@@ -49,7 +49,7 @@ struct PacketBoxes {
       flat[a] = r.d[a] == zero;
       slab[a] = mask_not(flat[a] | (abs(r.d[a]) < F(0x1p-100f)));
       inv[a] = F(1.f) / select(slab[a], r.d[a], F(1.f));
-      ascending[a] = inv[a] > zero;
+      enters_lo[a] = inv[a] > zero;
       inv_d = select(slab[a] & (abs(inv[a]) < inv_d), abs(inv[a]), inv_d);
     }
     tfar_ray = r.tfar;
@@ -72,8 +72,7 @@ struct PacketBoxes {
 
   // The lanes of `valid` whose ray may reach the box [lo, hi] before `seg_far`. (As the
   // one-ray test, scene_drivers.hpp's RayBoxes: each lane's entry plane by the sign of its
-  // 1/d, the slabs joined by max and min, and one widening after them; the same floats as
-  // widening each slab, since the widening is monotone.)
+  // 1/d, and the slabs joined before the one widening, simd/slab.hpp's joined_span.)
   M reach(M valid, const float* lo_, const float* hi_, F seg_far) const {
     using simd::select;
     F near[3], far[3];
@@ -83,13 +82,10 @@ struct PacketBoxes {
       in = simd::and_not(in, simd::and_not(flat[a], (lo <= o[a]) & (o[a] <= hi)));
       const F t0 = (lo - o[a]) * inv[a], t1 = (hi - o[a]) * inv[a];
       // a lane without this slab takes the whole line
-      near[a] = select(slab[a], select(ascending[a], t0, t1), F(-simd::inf));
-      far[a] = select(slab[a], select(ascending[a], t1, t0), F(simd::inf));
+      near[a] = select(slab[a], select(enters_lo[a], t0, t1), F(-simd::inf));
+      far[a] = select(slab[a], select(enters_lo[a], t1, t0), F(simd::inf));
     }
-    const F enter = simd::max(simd::max(near[0], near[1]), near[2]);
-    const F leave = simd::min(simd::min(far[0], far[1]), far[2]);
-    const F tmin = simd::max(simd::widened_enter<Arch>(enter), tnear);
-    const F tmax = simd::min(simd::widened_leave<Arch>(leave), seg_far);
+    const auto [tmin, tmax] = simd::joined_span<Arch>(near, far, tnear, seg_far);
     return in & (tmin <= tmax);
   }
   M reach(M valid, const float* lo, const float* hi) const { return reach(valid, lo, hi, tfar); }

@@ -29,6 +29,19 @@ typename lanes<Arch>::F widened_leave(typename lanes<Arch>::F t) {
   return max(t * F(1.f + 0x1p-20f), t * F(1.f - 0x1p-20f));
 }
 
+// A box's span along the line: the largest of its slabs' entries and the smallest of their
+// exits, each widened once, and held to [tlo, thi] (the box is met where enter <= leave).
+// The same floats as widening each slab first, the widening being monotone; a slab the
+// line does not cross enters at -inf and leaves at +inf. (max and min take the second
+// operand unless the first is greater (smaller), as the selects above do; the box tests'
+// crossings are never NaN.)
+template <class Arch>
+SlabSpan<Arch> joined_span(const typename lanes<Arch>::F (&enter)[3], const typename lanes<Arch>::F (&leave)[3],
+                           typename lanes<Arch>::F tlo, typename lanes<Arch>::F thi) {
+  return {max(widened_enter<Arch>(max(max(enter[0], enter[1]), enter[2])), tlo),
+          min(widened_leave<Arch>(min(min(leave[0], leave[1]), leave[2])), thi)};
+}
+
 template <class Arch>
 SlabSpan<Arch> widened_slab(typename lanes<Arch>::F t0, typename lanes<Arch>::F t1) {
   const auto ascending = t0 < t1;

@@ -268,7 +268,7 @@ endif()
 
 # The same binaries with the ISA forced through the environment; on a CPU without it they
 # skip (support/forced_isa.cpp), and ctest says so.
-foreach(t triangle_cases_test polygon_cases_test agreement_test)
+foreach(t triangle_cases_test polygon_cases_test agreement_test models_test)
   target_sources(${t} PRIVATE support/forced_isa.cpp)
 endforeach()
 foreach(isa sse4_2 avx2)
@@ -277,6 +277,10 @@ foreach(isa sse4_2 avx2)
     set_tests_properties(${t}_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}"
                          SKIP_REGULAR_EXPRESSION "so the forced run is skipped")
   endforeach()
+  # the blocks model's ray packets: each ISA's bounds on a packet's lanes (simd::lane_minima)
+  add_test(NAME models_test_blocks_POLYHIT_ISA_${isa} COMMAND models_test --gtest_filter=Models.Blocks*)
+  set_tests_properties(models_test_blocks_POLYHIT_ISA_${isa} PROPERTIES ENVIRONMENT "POLYHIT_ISA=${isa}"
+                       SKIP_REGULAR_EXPRESSION "so the forced run is skipped")
 endforeach()
 # fuzz and sweep JSON go through the same whole-or-nothing writer as the CLI's CSV
 add_test(NAME sweep_json_unwritable COMMAND polyhit sweep --sweep grazing --rays 1 --json ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/sweep.json)

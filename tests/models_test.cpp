@@ -318,12 +318,19 @@ const Cube test_cubes[] = {{{-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}},
                            {{0.f, 0.f, 0.f}, {1e-3f, 2e-3f, 3e-3f}},
                            {{1e4f, -1e4f, 3e4f}, {1e4f + 0.5f, -1e4f + 0.25f, 3e4f + 1.f}}};
 
-TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
+// body(cube, triangles, quads) for each of test_cubes, its faces cut into n x n quads
+// (tiled_box), as a triangle soup and as a polygon soup.
+template <class Body>
+void for_each_tiled_cube(int n, Body&& body) {
   for (const Cube& c : test_cubes) {
     SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
-    const scenes::Mesh m = tiled_box(c.lo, c.hi, 2);
-    const TriangleSoup tris(m.positions, m.offsets, m.indices);
-    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+    const scenes::Mesh m = tiled_box(c.lo, c.hi, n);
+    body(c, TriangleSoup(m.positions, m.offsets, m.indices), PolygonSoup(m.positions, m.offsets, m.indices));
+  }
+}
+
+TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
+  for_each_tiled_cube(2, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
     // both soups take automatic's soup, with its box test
     for (std::size_t size : {tris.size(), quads.size()}) {
       ASSERT_EQ(choose_model(Model::automatic, size), Model::soup);
@@ -332,7 +339,7 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
     const scenes::RaySet rays = rays_at_the_box(c.lo, c.hi, scaled(6000), 21);
     for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, Model::automatic);
     for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, Model::automatic);
-  }
+  });
 }
 
 // Packets that few of their rays reach: automatic's soup traces those rays alone, in
@@ -376,11 +383,16 @@ TEST(Models, AutomaticsSoupTracesTheFewRaysThatReachItAlone) {
   }
 }
 
-// Bundles of 16 parallel rays (a 4 x 4 grid of origins a small fraction of the box
-// apart), each in a random direction through a random point near the box [lo, hi], from
-// outside it: rays that reach the same few blocks, which the blocks model broadcasts to
-// the packet rather than trace ray by ray.
-scenes::RaySet coherent_bundles(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t seed) {
+// Tiles of 4 x 4 rays near the box [lo, hi], from outside it, that reach the same few
+// blocks, which the blocks model broadcasts to the packet rather than trace ray by ray:
+//  - parallel: a grid of origins a small fraction of the box apart, in one random
+//    direction through a random point near the box;
+//  - camera: one eye, the rays a few hundredths of the box apart where they meet it, aimed
+//    at a random point of its surface, so that they spread in direction only, and a tile's
+//    edge rays pass at the edges and corners of the scene's tiles, where a primitive's own
+//    box ends.
+enum class Tile { parallel, camera };
+scenes::RaySet ray_tiles(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t seed, Tile kind) {
   using V = simd::V3<float>;
   scenes::Rng rng(seed);
   std::normal_distribution<float> g;
@@ -390,18 +402,56 @@ scenes::RaySet coherent_bundles(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t s
   const float size = std::max({extent[0], extent[1], extent[2]});
   scenes::RaySet rays;
   while (rays.size() < n) {
-    const V d = normalized({{g(rng), g(rng), g(rng)}});
+    V d, aim, eye;
+    float spread;
+    if (kind == Tile::parallel) {
+      d = normalized({{g(rng), g(rng), g(rng)}});
+      spread = size * 0.004f * (1.f + 4.f * unit(rng));
+      aim = c + size * 0.4f * V{{g(rng), g(rng), g(rng)}};
+    } else {
+      // a point of the surface: a random point of the box pushed onto one face
+      aim = simd::v3(lo) + V{{unit(rng) * extent[0], unit(rng) * extent[1], unit(rng) * extent[2]}};
+      const int axis = static_cast<int>(unit(rng) * 3.f) % 3;
+      aim[axis] = unit(rng) < 0.5f ? simd::v3(lo)[axis] : simd::v3(hi)[axis];
+      eye = c + (2.f * size) * normalized({{g(rng), g(rng), g(rng)}});
+      d = normalized(aim - eye);
+      spread = size * 0.01f * (1.f + 4.f * unit(rng));
+    }
     const V u = normalized(std::fabs(d[0]) < 0.9f ? V{{0.f, -d[2], d[1]}} : V{{-d[2], 0.f, d[0]}});
     const V v = simd::cross(d, u);
-    const float spread = size * 0.004f * (1.f + 4.f * unit(rng));
-    const V aim = c + size * 0.4f * V{{g(rng), g(rng), g(rng)}};
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
-        const V o = aim + (spread * float(i - 2)) * u + (spread * float(j - 2)) * v - (2.f * size) * d;
-        rays.add({o[0], o[1], o[2]}, {d[0], d[1], d[2]});
+        if (kind == Tile::parallel) {
+          const V o = aim + (spread * float(i - 2)) * u + (spread * float(j - 2)) * v - (2.f * size) * d;
+          rays.add({o[0], o[1], o[2]}, {d[0], d[1], d[2]});
+        } else {
+          const V dir = aim + (spread * (float(i) - 1.5f)) * u + (spread * (float(j) - 1.5f)) * v - eye;
+          rays.add({eye[0], eye[1], eye[2]}, {dir[0], dir[1], dir[2]});
+        }
       }
   }
   return rays;
+}
+
+// A broadcast packet skips the primitives whose own box none of its rays can reach, by
+// bounds on its rays' origins and reciprocal directions (PacketSpan, soup_box.hpp): on
+// camera tiles (ray_tiles), whose rays differ in direction only, every test must still
+// give the soup's answers bit for bit, closest and any hit, in the blocks model and in
+// automatic's soup, which sends such packets through the blocks too.
+TEST(Models, BlocksBoundCameraPacketsByTheirRaysSpread) {
+  for_each_tiled_cube(3, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
+    // within the blocks the model traces in packets, and automatic's soup with its blocks
+    for (std::size_t size : {tris.size(), quads.size()}) {
+      ASSERT_EQ(choose_model(Model::automatic, size), Model::soup);
+      ASSERT_GE(size, soup_box_min_prims);
+    }
+    const scenes::RaySet rays = ray_tiles(c.lo, c.hi, scaled(6000), 61, Tile::camera);
+    for (Model model : {Model::blocks, Model::automatic}) {
+      SCOPED_TRACE(std::string(to_string(model)));
+      for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, model);
+      for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, model);
+    }
+  });
 }
 
 // The blocks model's ray packets (scenes of up to 16 blocks): coherent bundles take the
@@ -419,7 +469,7 @@ TEST(Models, BlocksInRayPacketsMatchTheSoup) {
     const PolygonSoup quads(m.positions, m.offsets, m.indices);
     // 78 quads, 156 triangles: within the 16 blocks of 16 the model traces in packets
     ASSERT_LE(tris.size(), 256u);
-    scenes::RaySet rays = coherent_bundles(c.lo, c.hi, scaled(4000), 31);
+    scenes::RaySet rays = ray_tiles(c.lo, c.hi, scaled(4000), 31, Tile::parallel);
     rays.append(rays_at_the_box(c.lo, c.hi, scaled(3000), 32));
     for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, Model::blocks);
     for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, Model::blocks);

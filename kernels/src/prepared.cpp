@@ -50,6 +50,7 @@ std::size_t Blocks::bytes() const {
   std::size_t b = blocks.size() * sizeof(Block) + (head.size() + slots.size()) * sizeof(float) +
                   (prim.size() + count.size()) * sizeof(std::int32_t);
   for (const auto& row : box) b += row.size() * sizeof(float);
+  for (const auto& row : prim_box) b += row.size() * sizeof(float);
   return b;
 }
 

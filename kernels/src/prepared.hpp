@@ -52,6 +52,11 @@ struct Blocks {
   // The spatial models only (scene_blocks.hpp): each block's padded box, as six SoA rows
   // (lo x, y, z, hi x, y, z) padded to a multiple of 16 blocks.
   aligned_vector<float> box[6];
+  // Model::blocks only, up to packet_max_blocks blocks (scene_blocks.hpp): each
+  // primitive's padded box, in the block's lanes (16 per block, rows as `box`; a lane
+  // without a primitive holds an empty box), which a coherent packet tests all at once
+  // (soup_box.hpp, PacketSpan).
+  aligned_vector<float> prim_box[6];
 
   std::size_t bytes() const;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 
 #include "embree_bvh.hpp"
@@ -141,6 +142,19 @@ Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grou
     const Bounds box = padded(block, size);
     extent = std::max(extent, size);
     for (int a = 0; a < 3; ++a) out.box[a][b] = box.lo[a], out.box[3 + a][b] = box.hi[a];
+  }
+  if (grouping == Grouping::morton && n <= packet_max_blocks) {
+    // (empty: lo above hi, finite, so that the packets' bounds stay free of NaN)
+    constexpr float big = std::numeric_limits<float>::max();
+    for (int a = 0; a < 3; ++a)
+      out.prim_box[a].assign(out.prim.size(), big), out.prim_box[3 + a].assign(out.prim.size(), -big);
+    for (std::size_t lane = 0; lane < out.prim.size(); ++lane) {
+      const std::int32_t p = out.prim[lane];
+      if (p < 0) continue;
+      float size;
+      const Bounds box = padded(bounds[p], size);
+      for (int a = 0; a < 3; ++a) out.prim_box[a][lane] = box.lo[a], out.prim_box[3 + a][lane] = box.hi[a];
+    }
   }
   return out;
 }

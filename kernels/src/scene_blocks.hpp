@@ -45,6 +45,9 @@ SceneBox scene_box(const std::vector<Bounds>& bounds);
 // The tests that group primitives by key fill one open block per key, in that order,
 // so blocks stay full and coherent.
 enum class Grouping { morton, sah };
+// The blocks model traces ray packets through at most this many blocks (scene_drivers.hpp),
+// and only then keeps each primitive's box (Blocks::prim_box).
+inline constexpr std::size_t packet_max_blocks = 16;
 Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent);
 
 struct EmbreeBvh;

@@ -15,6 +15,7 @@
 
 #include <bit>
 #include <new>
+#include <optional>
 
 #include "block_tracer.hpp"
 #include "depth_rule.hpp"
@@ -218,6 +219,60 @@ void scene_box_packets(const Job& job, Trace&& trace) {
   });
 }
 
+// ---- automatic's soup in ray packets ----
+//
+// After the soup's box, a packet that few of its rays reach sends those alone through the
+// soup's blocks in primitive lanes, W primitives per test, rather than the whole packet
+// through every primitive: about block_lanes / W tests per block and ray_own_cost per
+// ray, against one test per primitive. Miss-heavy incoherent rays, where one lane in a
+// packet may reach the box, then stop paying for the other fifteen. Both layouts give the
+// same bits, so the answers are the soup's.
+
+// A block broadcast to a packet costs about block_lanes lane-tests of primitive lanes'
+// kind (one per primitive), and a ray of its own this many more, for its set-up and its
+// result; and a scene of more blocks than packet_max_blocks (scene_blocks.hpp) goes ray by
+// ray, since each packet's pass over every box then costs more than packets save. (Both
+// measured: polyhit-bench's model/blocks cases at K = 1 to 4,096, README, "Scene models".)
+inline constexpr std::size_t ray_own_cost = 3;
+
+// The soup's step for one packet, once its lanes `valid` are those that may reach the
+// soup's box: brute force, or its few rays alone.
+template <class Method, bool AnyHit, class Arch>
+struct SoupPackets {
+  using M = typename lanes<Arch>::M;
+  using Tracer = BlockTracer<Method, AnyHit, Arch>;
+  const Job& job;
+  const Blocks& B;  // the primitive-lanes blocks, for the rays alone
+  std::size_t alone_cost, packet_cost;
+
+  explicit SoupPackets(const Job& j)
+      : job(j),
+        B(j.prims->blocks()),
+        alone_cost(B.blocks.size() * block_lanes / lanes<Arch>::width + ray_own_cost),
+        packet_cost(j.last - j.first) {}
+
+  // Whether the packet's rays go alone (few reach the box), not brute force.
+  bool alone(M valid) const {
+    return static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid))) * alone_cost < packet_cost;
+  }
+
+  template <class Ids>
+  Best<Arch> step(const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, Ids&& ids, std::size_t m,
+                  bool& wrote, QueuePtr<Tracer> queue) const {
+    const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
+    if (!alone(valid))
+      return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key, any);
+    if (reach) {
+      const auto all_blocks = [&](std::size_t, LazyTracer<Tracer>& tracer) {
+        for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
+      };
+      trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, all_blocks);
+      wrote = true;
+    }
+    return Best<Arch>{};  // no ray reaches the box: every lane's miss
+  }
+};
+
 // ---- Model::blocks in ray packets ----
 //
 // A packet's rays are tested against every block's box together (PacketBoxes). When they
@@ -228,104 +283,169 @@ void scene_box_packets(const Job& job, Trace&& trace) {
 // lane sees every primitive it could hit, and the kernel's bits do not depend on the
 // layout, so the answers are the soup's.
 
-// A block broadcast to a packet costs about block_lanes lane-tests of primitive lanes'
-// kind (one per primitive), and a ray of its own this many more, for its set-up and its
-// result; and a scene of more blocks than packet_max_blocks goes ray by ray, since each
-// packet's pass over every box then costs more than packets save. (Both measured:
-// polyhit-bench's model/blocks cases at K = 1 to 4,096, README, "Scene models".)
-inline constexpr std::size_t ray_own_cost = 3;
-inline constexpr std::size_t packet_max_blocks = 16;
+// A broadcast packet bounds its lanes (PacketSpan) to skip the primitives whose own box no
+// lane reaches when its blocks hold at least this many: the bounds cost about as much as
+// a few primitives' tests.
+inline constexpr std::size_t span_min_prims = 8;
+
+// A job's packets through at most packet_max_blocks blocks (job.spatial): trace() is one
+// packet, its lanes `valid` already held to the scene's box where the caller tests it.
+template <class Method, bool AnyHit, class Arch>
+class BlockPackets {
+ public:
+  using M = typename lanes<Arch>::M;
+  using Tracer = BlockTracer<Method, AnyHit, Arch>;
+
+  explicit BlockPackets(const Job& job) : job_(job), S_(*job.spatial), P_(*job.prims), n_(S_.blocks.size()) {
+    for (std::size_t b = 0; b < n_; ++b) {
+      filled_[b] = 0;
+      for (int j = 0; j < block_lanes; ++j) filled_[b] |= std::uint32_t(S_.prim[b * block_lanes + j] >= 0) << j;
+    }
+  }
+
+  template <class Ids>
+  Best<Arch> trace(const simd::RayLanes<Arch>& lanes_in, const PacketBoxes<Method, Arch>& boxes, M valid, int key,
+                   M& any, Ids&& ids, std::size_t m, bool& wrote, QueuePtr<Tracer> queue) const {
+    const std::size_t n = n_;
+    M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
+    // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
+    // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
+    // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
+    // lost: the pass stops there.
+    static_assert(lanes<Arch>::width <= static_cast<std::size_t>(block_lanes));
+    std::size_t pairs = 0, shared = 0;
+    const std::size_t own = m * ray_own_cost;
+    bool broadcast = true;
+    M reaching(false);         // the lanes that may reach some block
+    std::size_t prims_in = 0;  // the primitives of the blocks they may reach
+    for (std::size_t b = 0; b < n && broadcast; ++b) {
+      float lo[3], hi[3];
+      box_of(b, lo, hi);
+      reached[b] = boxes.reach(valid, lo, hi);
+      reaching = reaching | reached[b];
+      const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
+      prims_in += lanes_in_box ? static_cast<std::size_t>(std::popcount(filled_[b])) : 0;
+      pairs += static_cast<std::size_t>(lanes_in_box);
+      shared += lanes_in_box != 0;
+      broadcast = shared * block_lanes <= pairs + own;
+    }
+    if (!broadcast) {
+      // incoherent: ray by ray
+      const auto box_list = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job_, i, tracer); };
+      trace_lanes_alone<Tracer, Arch>(job_, S_, valid, ids(), m, key, queue, box_list);
+      wrote = true;
+      return Best<Arch>{};
+    }
+    if (simd::none(reaching)) return Best<Arch>{};  // no ray can hit: every lane's miss
+    Best<Arch> best;
+    const auto rd = Method::prepare(lanes_in, key);
+    SpillOnce<Method, Arch> spill{lanes_in};
+    const PacketSpan<Method, Arch> span =
+        prims_in >= span_min_prims ? PacketSpan<Method, Arch>(boxes, reaching) : PacketSpan<Method, Arch>();
+    M todo = valid;  // any hit: the lanes still without one
+    for (std::size_t b = 0; b < n; ++b) {
+      if constexpr (AnyHit) {
+        const M tried = reached[b] & todo;
+        if (simd::none(tried)) continue;
+        M left = tried;
+        with_cull(job_.cull, [&]<bool Cull>() {
+          prims_of(b, lanes_to_test(span, b, [&] { return span.tfar; }), [&](std::size_t p) {
+            return simd::any(left = unhit_step<Method, Cull, Arch>(P_, p, rd, left));
+          });
+        });
+        todo = simd::and_not(todo, simd::and_not(tried, left));
+        if (simd::none(todo)) break;
+      } else {
+        M in = reached[b];
+        if (simd::none(in)) continue;
+        // (a test that does not prune by depth keeps every segment whole)
+        const bool hit_yet = PacketBoxes<Method, Arch>::depth && simd::any(best.t < typename lanes<Arch>::F(simd::inf));
+        if constexpr (PacketBoxes<Method, Arch>::depth) {
+          // the box again, with each lane's segment ending past its closest hit so far
+          if (hit_yet) {
+            float lo[3], hi[3];
+            box_of(b, lo, hi);
+            in = boxes.reach(in, lo, hi, boxes.limit(best.t));
+            if (simd::none(in)) continue;
+          }
+        }
+        with_cull(job_.cull, [&]<bool Cull>() {
+          const auto seg_far = [&] { return hit_yet ? span.far_of(boxes.limit(best.t), in) : span.tfar; };
+          prims_of(b, lanes_to_test(span, b, seg_far), [&](std::size_t p) {
+            closest_step<Method, Cull, false, Arch>(P_, p, rd, in, best, spill);
+            return true;
+          });
+        });
+      }
+    }
+    if constexpr (AnyHit) any = simd::and_not(valid, todo);
+    else finish_packet<Method, Arch>(P_, spill, best);
+    return Best<Arch>(best);  // a copy, as trace_packet explains
+  }
+
+  // trace(), out of line: for a driver whose packets mostly take another path, which the
+  // inlined body would cost more registers than the call costs this one
+  template <class Ids>
+  [[gnu::noinline]] Best<Arch> trace_apart(const simd::RayLanes<Arch>& lanes_in, const PacketBoxes<Method, Arch>& boxes,
+                                           M valid, int key, M& any, Ids&& ids, std::size_t m, bool& wrote,
+                                           QueuePtr<Tracer> queue) const {
+    return trace(lanes_in, boxes, valid, key, any, ids, m, wrote, queue);
+  }
+
+ private:
+  const Job& job_;
+  const Blocks& S_;
+  const Prepared& P_;
+  std::size_t n_;
+  std::uint32_t filled_[packet_max_blocks];  // each block's lanes that hold a primitive
+
+  void box_of(std::size_t b, float (&lo)[3], float (&hi)[3]) const {
+    for (int a = 0; a < 3; ++a) lo[a] = S_.box[a][b], hi[a] = S_.box[3 + a][b];
+  }
+  // The lanes of block b to test: those whose primitive's own box some lane may reach
+  // before seg_far_of() when the span bounds the packet (PacketSpan), else all it holds.
+  template <class SegFar>
+  std::uint32_t lanes_to_test(const PacketSpan<Method, Arch>& span, std::size_t b, SegFar&& seg_far_of) const {
+    if (!span.culls || S_.prim_box[0].empty()) return filled_[b];
+    constexpr std::size_t W = lanes<Arch>::width;
+    const float seg_far = seg_far_of();
+    std::uint32_t bits = 0;
+    for (std::size_t sub = 0; sub < static_cast<std::size_t>(block_lanes) && (filled_[b] >> sub & 1u); sub += W) {
+      const std::size_t at = b * block_lanes + sub;
+      const float* const lo[3] = {S_.prim_box[0].data() + at, S_.prim_box[1].data() + at, S_.prim_box[2].data() + at};
+      const float* const hi[3] = {S_.prim_box[3].data() + at, S_.prim_box[4].data() + at, S_.prim_box[5].data() + at};
+      bits |= simd::lane_bits<Arch>(span.reach(lo, hi, seg_far)) << sub;
+    }
+    return bits & filled_[b];
+  }
+  // on_prim(p) for the primitive of each lane of `bits` in block b, until it returns false
+  template <class OnPrim>
+  void prims_of(std::size_t b, std::uint32_t bits, OnPrim&& on_prim) const {
+    const std::int32_t* pid = S_.prim.data() + b * block_lanes;
+    for (; bits; bits &= bits - 1)
+      if (!on_prim(static_cast<std::size_t>(pid[std::countr_zero(bits)]))) return;
+  }
+};
 
 template <class Method, bool AnyHit, class Arch>
 void run_block_packets(const Job& job) {
   using M = typename lanes<Arch>::M;
   using Tracer = BlockTracer<Method, AnyHit, Arch>;
-  const Blocks& S = *job.spatial;
-  const Prepared& P = *job.prims;
-  const std::size_t n = S.blocks.size();
-  const auto box_list = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job, i, tracer); };
-  if (n > packet_max_blocks) return scene_box_packets<Method, AnyHit, Arch>(job, box_list);
-  M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
-  const auto box_of = [&](std::size_t b, float (&lo)[3], float (&hi)[3]) {
-    for (int a = 0; a < 3; ++a) lo[a] = S.box[a][b], hi[a] = S.box[3 + a][b];
-  };
-  // the block's primitives, on_prim(p) for each until it returns false (-1: padding)
-  const auto prims_of = [&](std::size_t b, auto&& on_prim) {
-    const std::int32_t* pid = S.prim.data() + b * block_lanes;
-    for (std::size_t j = 0; j < static_cast<std::size_t>(block_lanes); ++j)
-      if (pid[j] >= 0 && !on_prim(static_cast<std::size_t>(pid[j]))) return;
-  };
+  const std::size_t n = job.spatial->blocks.size();
+  if (n > packet_max_blocks)
+    return scene_box_packets<Method, AnyHit, Arch>(
+        job, [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job, i, tracer); });
+  const BlockPackets<Method, AnyHit, Arch> blocks(job);
   with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
     run_ray_packets<Method, AnyHit, Arch>(job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any,
                                                   auto&& ids, std::size_t m, bool& wrote) {
-      Best<Arch> best;
       const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
       // the scene's box first, when it saves more than one box test
       if (job.scene_box && n > 1) {
         valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
         if (simd::none(valid)) return Best<Arch>{};
       }
-      // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
-      // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
-      // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
-      // lost: the pass stops there.
-      static_assert(lanes<Arch>::width <= static_cast<std::size_t>(block_lanes));
-      std::size_t pairs = 0, shared = 0;
-      const std::size_t own = m * ray_own_cost;
-      bool broadcast = true;
-      for (std::size_t b = 0; b < n && broadcast; ++b) {
-        float lo[3], hi[3];
-        box_of(b, lo, hi);
-        reached[b] = boxes.reach(valid, lo, hi);
-        const int lanes_in_box = std::popcount(simd::lane_bits<Arch>(reached[b]));
-        pairs += static_cast<std::size_t>(lanes_in_box);
-        shared += lanes_in_box != 0;
-        broadcast = shared * block_lanes <= pairs + own;
-      }
-      if (!broadcast) {
-        // incoherent: ray by ray
-        trace_lanes_alone<Tracer, Arch>(job, S, valid, ids(), m, key, queue, box_list);
-        wrote = true;
-        return Best<Arch>{};
-      }
-      const auto rd = Method::prepare(lanes_in, key);
-      SpillOnce<Method, Arch> spill{lanes_in};
-      M todo = valid;  // any hit: the lanes still without one
-      for (std::size_t b = 0; b < n; ++b) {
-        if constexpr (AnyHit) {
-          const M tried = reached[b] & todo;
-          if (simd::none(tried)) continue;
-          M left = tried;
-          with_cull(job.cull, [&]<bool Cull>() {
-            prims_of(b, [&](std::size_t p) {
-              return simd::any(left = unhit_step<Method, Cull, Arch>(P, p, rd, left));
-            });
-          });
-          todo = simd::and_not(todo, simd::and_not(tried, left));
-          if (simd::none(todo)) break;
-        } else {
-          M in = reached[b];
-          if (simd::none(in)) continue;
-          if constexpr (PacketBoxes<Method, Arch>::depth) {
-            // the box again, with each lane's segment ending past its closest hit so far
-            if (simd::any(best.t < typename lanes<Arch>::F(simd::inf))) {
-              float lo[3], hi[3];
-              box_of(b, lo, hi);
-              in = boxes.reach(in, lo, hi, boxes.limit(best.t));
-              if (simd::none(in)) continue;
-            }
-          }
-          with_cull(job.cull, [&]<bool Cull>() {
-            prims_of(b, [&](std::size_t p) {
-              closest_step<Method, Cull, false, Arch>(P, p, rd, in, best, spill);
-              return true;
-            });
-          });
-        }
-      }
-      if constexpr (AnyHit) any = simd::and_not(valid, todo);
-      else finish_packet<Method, Arch>(P, spill, best);
-      return Best<Arch>(best);  // a copy, as trace_packet explains
+      return blocks.trace(lanes_in, boxes, valid, key, any, ids, m, wrote, queue);
     });
   });
 }
@@ -385,39 +505,31 @@ POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
       job, [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_embree<Arch>(job, i, tracer); });
 }
 
-// ---- automatic's soup in ray packets ----
-//
-// After the soup's box, a packet that few of its rays reach sends those alone through the
-// soup's blocks in primitive lanes, W primitives per test, rather than the whole packet
-// through every primitive: about block_lanes / W tests per block and ray_own_cost per
-// ray, against one test per primitive. Miss-heavy incoherent rays, where one lane in a
-// packet may reach the box, then stop paying for the other fifteen. Both layouts give the
-// same bits, so the answers are the soup's.
+// automatic's soup: the step above for each packet, or for a coherent one the blocks
+// model's packet path.
 template <class Method, bool AnyHit, class Arch>
 void run_soup_packets(const Job& job) {
   if (!job.scene_box) return soup_packets<Method, AnyHit, Arch>(job);  // Model::soup: brute force
   using M = typename lanes<Arch>::M;
   using Tracer = BlockTracer<Method, AnyHit, Arch>;
-  const Blocks& B = job.prims->blocks();
-  const std::size_t alone_cost = B.blocks.size() * block_lanes / lanes<Arch>::width + ray_own_cost;
-  const std::size_t packet_cost = job.last - job.first;
+  const SoupPackets<Method, AnyHit, Arch> soup(job);
+  // the blocks model's blocks beside the soup (submit.hpp), for its coherent packets
+  std::optional<BlockPackets<Method, AnyHit, Arch>> blocks;
+  if (job.spatial && job.spatial->blocks.size() <= packet_max_blocks) blocks.emplace(job);
   with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
     run_ray_packets<Method, AnyHit, Arch>(
         job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m,
                  bool& wrote) {
           valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
-          const auto reach = static_cast<std::size_t>(std::popcount(simd::lane_bits<Arch>(valid)));
-          if (reach * alone_cost >= packet_cost)
-            return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key,
-                                                      any);
-          if (reach) {
-            const auto all_blocks = [&](std::size_t, LazyTracer<Tracer>& tracer) {
-              for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
-            };
-            trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, all_blocks);
-            wrote = true;
+          // a packet the soup would test whole goes through the blocks instead when its rays
+          // share their entry planes on two slabs (PacketSpan): then its blocks' and its
+          // primitives' boxes can drop most of the soup
+          if (blocks && !soup.alone(valid)) {
+            const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+            if (PacketSpan<Method, Arch>::shares_planes(boxes, valid))
+              return blocks->trace_apart(lanes_in, boxes, valid, key, any, ids, m, wrote, queue);
           }
-          return Best<Arch>{};  // no ray reaches the box: every lane's miss
+          return soup.step(lanes_in, valid, key, any, ids, m, wrote, queue);
         });
   });
 }

@@ -94,6 +94,110 @@ struct PacketBoxes {
   F above(F t) const { return t + rel * simd::abs(t) + scale; }
 };
 
+// A coherent packet against W boxes at once: bounds, over the packet's lanes, on what each
+// lane's own test (PacketBoxes::reach) computes, so that a box no lane's test could pass
+// is dropped for the whole packet, and a box some lane may reach is kept.
+//
+// Why it is conservative. reach takes, on a slab entered by its lo plane (1/d > 0),
+// near = ((lo - pad) - o) / d and far = ((hi + pad) - o) / d, each by one rounding per
+// step. Rounding is monotone, so with pad <= P, o in [o_lo, o_hi] and 1/d in [i_lo, i_hi]
+// over the lanes, (lo - pad) - o >= y = (lo - P) - o_hi, and a product's extreme over
+// 1/d's interval is at one of its ends: near >= min(y i_lo, y i_hi). far is bounded above
+// the same way, and a slab entered by its hi plane (1/d < 0) with the planes' roles
+// swapped. A slab that some lanes enter by lo and others by hi, or lack, gets the whole
+// line, as reach gives a lane without it. Then, widening and max/min being monotone, each
+// lane's entry is at least this box's, and its exit at most: where the box's entry
+// exceeds its exit, every lane's does, and reach would drop the box for every lane.
+template <class Method, class Arch>
+struct PacketSpan {
+  using F = typename simd::lanes<Arch>::F;
+  using M = typename simd::lanes<Arch>::M;
+  int enters[3] = {};  // +1: every lane enters slab a by its lo plane, -1: by its hi plane, 0: mixed
+  // (zeros, unread while culls is false: set so that GCC need not prove it)
+  float o_lo[3] = {}, o_hi[3] = {}, inv_lo[3] = {}, inv_hi[3] = {}, pad = 0.f, tnear = 0.f;
+  float tfar = 0.f;  // the largest end of the lanes' segments before any hit (PacketBoxes::tfar)
+  bool culls;  // two slabs or more have one entry plane for every lane
+
+  // No bounds: every box is kept.
+  PacketSpan() : culls(false) {}
+  // The bounds over the lanes of `valid` (not empty), all in one pass over the lanes; none
+  // unless two slabs have one entry plane for every lane.
+  PacketSpan(const PacketBoxes<Method, Arch>& r, M valid) {
+    culls = entry_planes(r, valid, enters);
+    if (culls) bound(r, valid);
+  }
+
+  // Whether the lanes of `valid` share their entry planes on two slabs or more, as a
+  // coherent packet's do. (One slab alone seldom drops a box: incoherent packets bucketed
+  // by their dominant axis share its sign, and would pay for bounds that save next to
+  // nothing.)
+  static bool shares_planes(const PacketBoxes<Method, Arch>& r, M valid) {
+    int unused[3];
+    return entry_planes(r, valid, unused);
+  }
+
+  // The largest end of the lanes' segments, from each lane's (PacketBoxes::limit).
+  static float far_of(F seg_far, M valid) {
+    return -simd::lane_min<Arch>(simd::select(valid, simd::negate(seg_far), F(simd::inf)));
+  }
+
+  // Of the W boxes at lo[a][0..W), hi[a][0..W) (SoA rows), those some lane may reach
+  // before seg_far.
+  M reach(const float* const (&lo)[3], const float* const (&hi)[3], float seg_far) const {
+    F near[3], far[3];
+    for (int a = 0; a < 3; ++a) {
+      if (!enters[a]) {
+        near[a] = F(-simd::inf), far[a] = F(simd::inf);
+        continue;
+      }
+      const F l = simd::load_lanes<Arch>(lo[a]), h = simd::load_lanes<Arch>(hi[a]);
+      // the lower bound of each lane's (entry plane - o), and the upper of its (exit plane - o);
+      // a negative 1/d turns the second into the entry's bound
+      const F below = (l - F(pad)) - F(o_hi[a]), above = (h + F(pad)) - F(o_lo[a]);
+      const F y_near = enters[a] > 0 ? below : above, y_far = enters[a] > 0 ? above : below;
+      const F i0(inv_lo[a]), i1(inv_hi[a]);
+      near[a] = simd::min(y_near * i0, y_near * i1);
+      far[a] = simd::max(y_far * i0, y_far * i1);
+    }
+    const auto [tmin, tmax] = simd::joined_span<Arch>(near, far, F(tnear), F(seg_far));
+    return tmin <= tmax;
+  }
+
+ private:
+  // Each slab's entry plane, if shared by the lanes of `valid`; whether two slabs or more have one.
+  static bool entry_planes(const PacketBoxes<Method, Arch>& r, M valid, int (&out)[3]) {
+    int shared = 0;
+    for (int a = 0; a < 3; ++a) {
+      const M lo_side = r.slab[a] & r.enters_lo[a], hi_side = simd::and_not(r.slab[a], r.enters_lo[a]);
+      out[a] = simd::none(simd::and_not(valid, lo_side)) ? 1 : simd::none(simd::and_not(valid, hi_side)) ? -1 : 0;
+      shared += out[a] != 0;
+    }
+    return shared >= 2;
+  }
+
+  // The bounds themselves. Out of line: inlined into the drivers' flattened packet loop,
+  // its registers cost that loop more than the call does (up to 20% on packets that never
+  // take it).
+  [[gnu::noinline]] void bound(const PacketBoxes<Method, Arch>& r, M valid) {
+    using simd::select, simd::negate;
+    // rows whose smallest lane is each bound (a maximum as the negated minimum)
+    const F inf(simd::inf);
+    F rows[15];
+    for (int a = 0; a < 3; ++a) {
+      rows[4 * a] = select(valid, r.o[a], inf), rows[4 * a + 1] = select(valid, negate(r.o[a]), inf);
+      rows[4 * a + 2] = select(valid, r.inv[a], inf), rows[4 * a + 3] = select(valid, negate(r.inv[a]), inf);
+    }
+    rows[12] = select(valid, negate(r.pad), inf);
+    rows[13] = select(valid, r.tnear, inf);
+    rows[14] = select(valid, negate(r.tfar), inf);
+    float m[15];
+    simd::lane_minima<Arch>(rows, m);
+    for (int a = 0; a < 3; ++a)
+      o_lo[a] = m[4 * a], o_hi[a] = -m[4 * a + 1], inv_lo[a] = m[4 * a + 2], inv_hi[a] = -m[4 * a + 3];
+    pad = -m[12], tnear = m[13], tfar = -m[14];
+  }
+};
+
 // The lanes of `valid` whose ray may reach the soup's box.
 template <class Method, class Arch>
 typename simd::lanes<Arch>::M may_reach_box(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::M valid,

@@ -66,11 +66,17 @@ const EmbreeBvh& bvh_model(const Soup& soup, Test test) {
 
 template <class Soup, class Test>
 std::size_t model_bytes(const Soup& soup, Test test, Model model) {
+  const Model requested = model;
   model = choose_model(model, soup.size());
   if (soup.size() == 0) return 0;
   if (model == Model::soup) {
-    if constexpr (std::is_same_v<Test, TriangleTest>) return bytes_per_primitive(test);
-    else return bytes_per_primitive(soup, test);
+    std::size_t flat;
+    if constexpr (std::is_same_v<Test, TriangleTest>) flat = bytes_per_primitive(test);
+    else flat = bytes_per_primitive(soup, test);
+    // automatic's soup holds the blocks model's blocks too, for its coherent packets
+    if (requested != Model::automatic || soup.size() < soup_box_min_prims) return flat;
+    const std::size_t blocks = spatial_model(soup, test, Model::blocks).blocks.bytes();
+    return flat + (blocks + soup.size() / 2) / soup.size();
   }
   std::size_t bytes = spatial_model(soup, test, model).blocks.bytes();
   if (model == Model::embree) bytes += bvh_bytes(bvh_model(soup, test));
@@ -126,6 +132,12 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
   if (box_first && !leaf.active && !sink) {
     const SceneBox& box = scene_box_of(cache_of(soup));
     if (!box.empty) job.scene_box = &box;
+  }
+  if (job.scene_box && model == Model::soup && layout == Layout::ray_packets) {
+    // automatic's soup: its coherent packets take the blocks model's path (scene_drivers.hpp)
+    const auto& spatial = spatial_model(soup, options.test, Model::blocks);
+    job.spatial = &spatial.blocks;
+    job.extent = spatial.extent;
   }
   if (model != Model::soup) {
     const auto& spatial = spatial_model(soup, options.test, model);

@@ -70,7 +70,9 @@ std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "bl
 // The documented rule behind Model::automatic: soup up to soup_max_prims primitives,
 // blocks up to blocks_max_prims, embree beyond. automatic's soup tests each ray packet
 // against the soup's padded box first (and traces a packet's few reaching rays alone),
-// which Model::soup, asked for by name, does not.
+// which Model::soup, asked for by name, does not; from soup_box_min_prims on it also
+// holds the blocks model's blocks, and a coherent packet (its rays entering by the same
+// planes on two axes) goes through them and their primitives' boxes.
 // From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was the
 // fastest at K = 16 and 64 on hit-heavy and miss-heavy rays; at K = 256 blocks, which
 // traces ray packets there, was 1.2-1.7x embree on every workload; from 1,024 embree was

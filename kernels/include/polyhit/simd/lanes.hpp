@@ -250,6 +250,63 @@ inline float lane_min(typename lanes<Arch>::F x) {
   }
 }
 
+// The smallest lane of each of the N rows x[0..N), N <= 16, free of NaN (as lane_min).
+// A butterfly: each step folds two rows' halves into one row, so that AVX-512 takes 45
+// shuffles and minima for 16 rows, where lane_min row by row takes 128. (Packets' bounds,
+// soup_box.hpp's PacketSpan.)
+template <class Arch, std::size_t N>
+inline void lane_minima(const typename lanes<Arch>::F (&x)[N], float (&out)[N]) {
+  static_assert(N >= 1 && N <= 16);
+  if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) {
+    // (the masked forms with every lane set, as lane_min explains)
+    const auto fold = [](__m512 a, __m512 b) { return _mm512_mask_min_ps(a, 0xffff, a, b); };
+    __m512 v[16];
+    for (std::size_t i = 0; i < 16; ++i) v[i] = i < N ? __m512(x[i]) : _mm512_set1_ps(inf);
+    // rows 2i and 2i+1 -> their 256-bit halves folded: [a lo | b lo] and [a hi | b hi]
+    __m512 w[8];
+    for (std::size_t i = 0; i < 8; ++i)
+      w[i] = fold(_mm512_mask_shuffle_f32x4(v[2 * i], 0xffff, v[2 * i], v[2 * i + 1], _MM_SHUFFLE(1, 0, 1, 0)),
+                  _mm512_mask_shuffle_f32x4(v[2 * i], 0xffff, v[2 * i], v[2 * i + 1], _MM_SHUFFLE(3, 2, 3, 2)));
+    // -> one 128-bit quarter per row: rows 4i .. 4i+3
+    __m512 z[4];
+    for (std::size_t i = 0; i < 4; ++i)
+      z[i] = fold(_mm512_mask_shuffle_f32x4(w[2 * i], 0xffff, w[2 * i], w[2 * i + 1], _MM_SHUFFLE(2, 0, 2, 0)),
+                  _mm512_mask_shuffle_f32x4(w[2 * i], 0xffff, w[2 * i], w[2 * i + 1], _MM_SHUFFLE(3, 1, 3, 1)));
+    // -> two floats per row in each quarter
+    __m512 r[2];
+    for (std::size_t i = 0; i < 2; ++i)
+      r[i] = fold(_mm512_mask_shuffle_ps(z[2 * i], 0xffff, z[2 * i], z[2 * i + 1], _MM_SHUFFLE(1, 0, 1, 0)),
+                  _mm512_mask_shuffle_ps(z[2 * i], 0xffff, z[2 * i], z[2 * i + 1], _MM_SHUFFLE(3, 2, 3, 2)));
+    // -> lane 4q + k holds row q + 4k
+    const __m512 f = fold(_mm512_mask_shuffle_ps(r[0], 0xffff, r[0], r[1], _MM_SHUFFLE(2, 0, 2, 0)),
+                          _mm512_mask_shuffle_ps(r[0], 0xffff, r[0], r[1], _MM_SHUFFLE(3, 1, 3, 1)));
+    alignas(64) float lane[16];
+    _mm512_store_ps(lane, f);
+    for (std::size_t i = 0; i < N; ++i) out[i] = lane[4 * (i % 4) + i / 4];
+  } else if constexpr (std::is_base_of_v<xsimd::avx, Arch>) {
+    // the same, in groups of 8 rows: lane 4h + k of a group holds its row h + 2k
+    for (std::size_t g = 0; g < N; g += 8) {
+      __m256 v[8];
+      for (std::size_t i = 0; i < 8; ++i) v[i] = g + i < N ? __m256(x[g + i]) : _mm256_set1_ps(inf);
+      __m256 w[4];
+      for (std::size_t i = 0; i < 4; ++i)
+        w[i] = _mm256_min_ps(_mm256_permute2f128_ps(v[2 * i], v[2 * i + 1], 0x20),
+                             _mm256_permute2f128_ps(v[2 * i], v[2 * i + 1], 0x31));
+      __m256 z[2];
+      for (std::size_t i = 0; i < 2; ++i)
+        z[i] = _mm256_min_ps(_mm256_shuffle_ps(w[2 * i], w[2 * i + 1], _MM_SHUFFLE(1, 0, 1, 0)),
+                             _mm256_shuffle_ps(w[2 * i], w[2 * i + 1], _MM_SHUFFLE(3, 2, 3, 2)));
+      const __m256 f = _mm256_min_ps(_mm256_shuffle_ps(z[0], z[1], _MM_SHUFFLE(2, 0, 2, 0)),
+                                     _mm256_shuffle_ps(z[0], z[1], _MM_SHUFFLE(3, 1, 3, 1)));
+      alignas(32) float lane[8];
+      _mm256_store_ps(lane, f);
+      for (std::size_t i = 0; g + i < N && i < 8; ++i) out[g + i] = lane[4 * (i % 2) + i / 2];
+    }
+  } else {
+    for (std::size_t i = 0; i < N; ++i) out[i] = lane_min<Arch>(x[i]);
+  }
+}
+
 // A ray in lanes.
 template <class Arch>
 struct RayLanes {

@@ -347,11 +347,7 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
 // (rays_at_the_box) is followed by three that start outside it and head away from its
 // centre, so that they never enter it.
 TEST(Models, AutomaticsSoupTracesTheFewRaysThatReachItAlone) {
-  for (const Cube& c : test_cubes) {
-    SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
-    const scenes::Mesh m = tiled_box(c.lo, c.hi, 3);
-    const TriangleSoup tris(m.positions, m.offsets, m.indices);
-    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+  for_each_tiled_cube(3, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
     for (std::size_t size : {tris.size(), quads.size()}) ASSERT_EQ(choose_model(Model::automatic, size), Model::soup);
     const scenes::RaySet at = rays_at_the_box(c.lo, c.hi, scaled(3000), 51);
     const Vec3 mid{(c.lo.x + c.hi.x) / 2, (c.lo.y + c.hi.y) / 2, (c.lo.z + c.hi.z) / 2};
@@ -380,7 +376,7 @@ TEST(Models, AutomaticsSoupTracesTheFewRaysThatReachItAlone) {
     };
     for (TriangleTest t : all_triangle_tests) check(tris, t);
     for (PolygonTest t : all_polygon_tests) check(quads, t);
-  }
+  });
 }
 
 // Tiles of 4 x 4 rays near the box [lo, hi], from outside it, that reach the same few
@@ -481,11 +477,7 @@ TEST(Models, BlocksInRayPacketsMatchTheSoup) {
 // Embree's BVH one by one. Rays at the surface, along its faces and just outside it must
 // give the soup's answers bit for bit.
 TEST(Models, ModelsTestTheScenesBoxFirstAndLoseNoHit) {
-  for (const Cube& c : test_cubes) {
-    SCOPED_TRACE(::testing::PrintToString(std::vector<float>{c.lo.x, c.lo.y, c.lo.z}));
-    const scenes::Mesh m = tiled_box(c.lo, c.hi, 6);
-    const TriangleSoup tris(m.positions, m.offsets, m.indices);
-    const PolygonSoup quads(m.positions, m.offsets, m.indices);
+  for_each_tiled_cube(6, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
     // 216 quads and 432 triangles: more blocks of 16 than the blocks model broadcasts
     ASSERT_GT(quads.size(), 16u * 12u);
     const scenes::RaySet rays = rays_at_the_box(c.lo, c.hi, scaled(3000), 41);
@@ -494,7 +486,7 @@ TEST(Models, ModelsTestTheScenesBoxFirstAndLoseNoHit) {
       for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, model);
       for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, model);
     }
-  }
+  });
 }
 
 TEST(Models, BytesPerPrimitiveCountEachModel) {

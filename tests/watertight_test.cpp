@@ -89,5 +89,42 @@ INSTANTIATE_TEST_SUITE_P(Offsets, Watertight, ::testing::Values(1.f, 1e3f, 1e5f)
   return "offset_" + std::to_string(static_cast<long>(info.param));
 });
 
+// An edge function is the difference of two products; where both overflow float with
+// one sign it is inf - inf, NaN, and only its exact sign (in double, where float's range
+// squared fits) can say whether the edge crosses. Every ISA and scene model agrees.
+template <class Soup, class Test>
+void expect_in_every_model(const Soup& soup, Vec3 o, Vec3 d, Test test, bool hit, float t) {
+  Rays rays;
+  rays.add(o, d);
+  for (Model model : {Model::soup, Model::blocks, Model::embree})
+    for (Isa isa : supported_isas())
+      for (Layout layout : {Layout::ray_packets, Layout::primitive_lanes}) {
+        Hits h(rays.size());
+        Options<Test> o;
+        o.test = test, o.isa = isa, o.layout = layout, o.model = model;
+        intersect(soup, rays.view(), h.view(), o);
+        SCOPED_TRACE(std::string(to_string(model)) + " " + std::string(to_string(isa)));
+        ASSERT_EQ(h.hit(0), hit);
+        if (hit) EXPECT_EQ(h.t[0], t);
+      }
+}
+
+TEST(EdgeFunctions, ThatOverflowFloatTakeTheirExactSign) {
+  // A thin triangle 2.8 * 10^20 long around the ray: its edge from (-1, 1) to (1, -1)
+  // (times 10^20) crosses the +x half-line with both products of its edge function at
+  // +inf. (Its Newell normal, twice its area, stays within float.)
+  const PolygonSoup thin = make_polygons({{{-1e20f, 1.0000001e20f, 0}, {1e20f, -1e20f, 0}, {-1e17f, -1e17f, 0}}});
+  expect_in_every_model(thin, {0, 0, -1}, {0, 0, 1}, PolygonTest::winding, true, 1.f);
+  // A sliver 7 * 10^29 long on the x axis and a ray 7.7 * 10^26 above it (a libFuzzer
+  // find): in sheared space one edge is NaN, and the crossings left standing made a
+  // winding of -1, a hit where the ray passes far from the sliver, which the blocks'
+  // boxes then culled.
+  const PolygonSoup sliver = make_polygons({{{-6.835387476683075e+29f, 6.64690700980552e-33f, 2.993264219597458e-17f},
+                                              {1.4144929353854849e-19f, 1.183676812815173e-41f, 6.65050034909919e-33f},
+                                              {3.0227529474386997e+24f, 8.725100810210614e-39f, 1.800388266964525e-41f}}});
+  expect_in_every_model(sliver, {1.3563156426940112e-19f, 1.3563156426940112e-19f, 7.743193486464114e+26f}, point_ray,
+                        PolygonTest::winding, false, 0.f);
+}
+
 }  // namespace
 }  // namespace polyhit::testing

@@ -115,7 +115,12 @@ void point_in_mesh(const Soup& soup, const RayView& rays, Test test) {
   for (Model model : {Model::blocks, Model::embree}) {
     o.model = model;
     winding_numbers(soup, p, {w.data(), nullptr, w.size()}, o);
-    check(w == ref, "winding numbers differ between scene models");
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (w[i] != ref[i]) {
+        std::fprintf(stderr, "fuzz target: point %zu (%a, %a, %a): winding %d in the %s model, %d in the soup\n", i,
+                     x[i], y[i], z[i], w[i], std::string(to_string(model)).c_str(), ref[i]);
+        check(false, "winding numbers differ between scene models");
+      }
   }
 }
 

@@ -7,8 +7,9 @@
 // it right of the origin when the origin lies left of the edge directed upward.
 // Upward crossings add 1, downward ones subtract 1; inside when the sum is nonzero.
 //
-// E = p2.x p1.y - p2.y p1.x has an exact sign (simd/exact_edge.hpp), is an exact
-// negation for the reversed edge, and sees shared vertices as the same float points;
+// E = p2.x p1.y - p2.y p1.x has an exact sign (simd/exact_edge.hpp: float, or double
+// where the float is 0 or NaN), is an exact negation for the reversed edge, and sees
+// shared vertices as the same float points;
 // an exact zero (the origin on the edge) counts as a crossing, the symbolic shift of
 // the origin to -x. So adjacent polygons sharing an edge or vertex partition the rays:
 // no cracks, no double hits. The plane (polygon/geometry.hpp) gives t only.
@@ -72,7 +73,7 @@ struct Winding {
       const F e = x2 * y1 - y2 * x1;
       // crosses right of the origin: e < 0 going up, e > 0 going down; e = 0 is a crossing
       M crosses = straddles & (simd::select(up, F(-1.f), one) * e >= zero);
-      const M exact_needed = valid & straddles & (e == zero);
+      const M exact_needed = valid & straddles & simd::zero_or_nan(e);
       if (simd::any(exact_needed)) crosses = exact_crossings<Arch>(exact_needed, crosses, x1, y1, x2, y2);
       winding = winding + simd::select(crosses, simd::select(up, one, F(-1.f)), zero);
       x1 = x2, y1 = y2;
@@ -87,7 +88,7 @@ struct Winding {
     rd.slot_vertex(prim, i, vx, x, y, z);
   }
 
-  // Lane by lane, for straddling edges whose float e is 0: the exact sign decides,
+  // Lane by lane, for straddling edges whose float e is 0 or NaN: the exact sign decides,
   // and an exact 0 is a crossing.
   template <class Arch>
   static typename simd::lanes<Arch>::M exact_crossings(typename simd::lanes<Arch>::M which,

@@ -3,9 +3,12 @@
 // For points p1, p2 in the ray's sheared 2D space (the ray is the origin), the edge
 // function E = p2.x * p1.y - p2.y * p1.x is twice the signed area of (origin, p2, p1).
 // In float its sign is either right or zero: rounding is monotonic, so
-// fl(a) - fl(b) never has the opposite sign of a - b (Woop et al. 2013, section 3).
-// When it is zero we recompute in double, where both products are exact (24+24 < 53
-// bits) and the sign of their difference is therefore exact.
+// fl(a) - fl(b) never has the opposite sign of a - b (Woop et al. 2013, section 3),
+// an overflow included (one product inf: the sign of the other's excess), except where
+// both products overflow with one sign: inf - inf is NaN (simd::zero_or_nan). When it
+// is zero or NaN we recompute in double, where both products are exact (24+24 < 53
+// bits, and float's range squared is within double's) and the sign of their difference
+// is therefore exact.
 //
 // When even the exact value is zero the origin lies on the edge's line, and a tie rule
 // decides. We perturb the origin symbolically by (-eps, -delta) with 0 < delta << eps:

@@ -120,6 +120,17 @@ inline xsimd::batch<float, A> min(xsimd::batch<float, A> a, xsimd::batch<float, 
   else return _mm_min_ps(a, b);
 }
 
+// x == 0 or x is NaN, by one unordered compare (SSE4.2: two, or-ed). An edge function
+// whose two products both overflow is inf - inf: its float sign is then no sign at all,
+// and it needs the exact one as a 0 does (simd/exact_edge.hpp).
+[[maybe_unused]] inline bool zero_or_nan(float x) { return !(x < 0.f || x > 0.f); }
+template <class A>
+inline xsimd::batch_bool<float, A> zero_or_nan(xsimd::batch<float, A> x) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) return _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_EQ_UQ);
+  else if constexpr (std::is_base_of_v<xsimd::avx, A>) return _mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_EQ_UQ);
+  else return _mm_or_ps(_mm_cmpeq_ps(x, _mm_setzero_ps()), _mm_cmpunord_ps(x, x));
+}
+
 // -x as a sign flip. Not unary minus: xsimd 8.1 computes it as 0 - x on AVX-512, which
 // gives +0 for x = 0 where SSE, AVX2 and scalar give -0.
 [[maybe_unused]] inline float negate(float x) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) ^ 0x80000000u); }

@@ -72,8 +72,8 @@ struct Watertight {
     const F zero(0.f);
     M inside = ((U > zero) & (V > zero) & (W > zero)) | ((U < zero) & (V < zero) & (W < zero));
 
-    // a zero edge function needs its exact sign, and maybe the tie rule
-    const M needs_exact = valid & ((U == zero) | (V == zero) | (W == zero));
+    // a zero edge function needs its exact sign, and maybe the tie rule; so does a NaN one
+    const M needs_exact = valid & (simd::zero_or_nan(U) | simd::zero_or_nan(V) | simd::zero_or_nan(W));
     if (simd::any(needs_exact)) [[unlikely]] {
       const EdgeFunctions<Arch> e = resolve_exact<Arch>(needs_exact, {{x[0], x[1], x[2]}}, {{y[0], y[1], y[2]}},
                                                         {U, V, W, inside});

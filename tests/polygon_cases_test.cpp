@@ -180,6 +180,28 @@ TEST_P(PolygonCases, TiltedHexagonIsHitAtItsPlane) {
   expect_miss(one({3, 4, 8}, {0, 0, -1}, 0.f, inf, false, hex));
 }
 
+// The unit square's case scaled by powers of two from 2^-45 to 2^40, the square and the
+// ray's origin alike, is the unit case exactly: t scales with it, u and v do not. (Beyond
+// that range the products of three coordinates leave float: README, "Semantics".)
+TEST_P(PolygonCases, TheUnitCaseHoldsAtEveryScaleFrom2ToTheMinus45To2ToThe40) {
+  for (int e = -45; e <= 40; e += 5) {
+    const float s = std::ldexp(1.f, e);
+    SCOPED_TRACE("scale 2^" + std::to_string(e));
+    std::vector<Vec3> square;
+    for (const Vec3& v : unit_square) square.push_back({v.x * s, v.y * s, v.z * s});
+    const Hits h = one({0.75f * s, 0.5f * s, s}, {0, 0, -1}, 0.f, inf, false, square);
+    ASSERT_EQ(h.prim[0], 0u);
+    EXPECT_NEAR(h.t[0] / s, 1.f, 1e-6f);
+    if (reports_barycentrics(test())) {
+      // the fan triangle (V0, V1, V2) holds (0.75, 0.5): u = 0.25, v = 0.5
+      EXPECT_EQ(h.fan[0], 0u);
+      EXPECT_NEAR(h.u[0], 0.25f, 1e-6f);
+      EXPECT_NEAR(h.v[0], 0.5f, 1e-6f);
+    }
+    expect_miss(one({1.25f * s, 0.5f * s, s}, {0, 0, -1}, 0.f, inf, false, square));
+  }
+}
+
 std::vector<Param> all_params() {
   std::vector<Param> out;
   for (PolygonTest t : all_polygon_tests)

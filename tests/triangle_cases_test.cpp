@@ -171,6 +171,23 @@ TEST_P(TriangleCases, OccludedIsTheAnyHitOfIntersect) {
   }
 }
 
+// The unit case scaled by powers of two from 2^-45 to 2^40, the triangle and the ray's
+// origin alike, is the unit case exactly: t scales with it, u and v do not. (Beyond that
+// range the products of three coordinates leave float: README, "Semantics".)
+TEST_P(TriangleCases, TheUnitCaseHoldsAtEveryScaleFrom2ToTheMinus45To2ToThe40) {
+  for (int e = -45; e <= 40; e += 5) {
+    const float s = std::ldexp(1.f, e);
+    SCOPED_TRACE("scale 2^" + std::to_string(e));
+    const std::vector<Vec3> tri = {{0, 0, 0}, {s, 0, 0}, {0, s, 0}};
+    const Hits h = one({0.25f * s, 0.5f * s, s}, {0, 0, -1}, 0.f, inf, false, tri);
+    ASSERT_EQ(h.prim[0], 0u);
+    EXPECT_NEAR(h.t[0] / s, 1.f, 1e-6f);
+    EXPECT_NEAR(h.u[0], 0.25f, 1e-6f);
+    EXPECT_NEAR(h.v[0], 0.5f, 1e-6f);
+    expect_miss(one({0.75f * s, 0.5f * s, s}, {0, 0, -1}, 0.f, inf, false, tri));
+  }
+}
+
 std::vector<Param> all_params() {
   std::vector<Param> out;
   for (TriangleTest t : all_triangle_tests)

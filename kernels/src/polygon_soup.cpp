@@ -125,6 +125,15 @@ PolygonSoup::PolygonSoup(std::span<const Vec3> positions, std::span<const std::u
                     {Error::Kind::face, f});
       }
     }
+    // n and |n| by one power of two, its largest component into [1, 2): |n| is twice the
+    // area, so a polygon 10^10 across would have n.n overflow float in the tests that
+    // take it (fan_barycentric, winding_angle), and one 10^-10 across underflow. A power
+    // of two changes no bits of any test's t, u or v within that range (each is homogeneous
+    // in n and rounding commutes with the scaling), and none of any decision.
+    const double largest_n = std::max({std::abs(nrm[0]), std::abs(nrm[1]), std::abs(nrm[2])});
+    const int scale = largest_n > 0 && std::isfinite(largest_n) ? -std::ilogb(largest_n) : 0;
+    for (double& x : nrm) x = std::ldexp(x, scale);
+    length = std::ldexp(length, scale);
     Plane pl;
     pl.normal = {float(nrm[0]), float(nrm[1]), float(nrm[2])};
     pl.centre = {float(c[0]), float(c[1]), float(c[2])};

@@ -33,7 +33,9 @@ enum class NonPlanar { refuse, split };
 // in order; offsets has one more element than there are faces and starts at 0.
 //
 // The plane of a polygon is its Newell normal n through its vertex centroid c, both
-// computed in double and rounded to float: n.(x - c) = 0. Where the Newell normal nearly vanishes
+// computed in double and rounded to float: n.(x - c) = 0. n is scaled by a power of two
+// so that its largest component is in [1, 2): a polygon's twice-area would overflow
+// float from about 10^19 across, and its square in a test from 10^10. Where the Newell normal nearly vanishes
 // (|n| < 10^-3 of the sum of |(V_i - c) x (V_{i+1} - c)|: a bowtie whose lobes cancel),
 // n is instead the sum of those terms with their signs aligned to the largest one. The constructor throws polyhit::Error naming
 // the face when a face has fewer than 3 vertices, an index is out of range, the offsets
@@ -60,7 +62,7 @@ class PolygonSoup {
   std::span<const Vec3> polygon(std::size_t f) const {
     return {vertices_.data() + offsets_[f], offsets_[f + 1] - offsets_[f]};
   }
-  Vec3 normal(std::size_t f) const { return planes_[f].normal; }       // the Newell normal
+  Vec3 normal(std::size_t f) const { return planes_[f].normal; }       // the Newell normal, scaled
   Vec3 plane_point(std::size_t f) const { return planes_[f].centre; }  // n.(x - c) = 0
   float normal_length(std::size_t f) const { return planes_[f].length; }  // |n|, rounded once
   bool is_convex(std::size_t f) const { return planes_[f].convex; }

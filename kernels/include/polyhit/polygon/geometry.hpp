@@ -1,8 +1,9 @@
 // polyhit/polygon/geometry.hpp: what the soup knows about one polygon before any test
 // packs it: its vertices, its plane and its 2D projection.
 //
-// The plane is the Newell normal n (twice the vector area, computed in double) through
-// the vertex centroid c, both rounded to float: n.(x - c) = 0. A polygon with n = 0
+// The plane is the Newell normal n (twice the vector area, computed in double, scaled by a
+// power of two to a largest component in [1, 2)) through the vertex centroid c, both
+// rounded to float: n.(x - c) = 0. A polygon with n = 0
 // (zero area) is kept and never hit. The tests that find the hit point work relative to
 // c, so that a polygon far from the origin keeps its digits. The projection drops the dominant axis of n and keeps
 // (axis+1, axis+2) mod 3, so its 2D area has the sign of n[axis].

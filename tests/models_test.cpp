@@ -216,20 +216,44 @@ TEST(Models, ConcaveAndSelfIntersectingPolygonsMatchTheSoup) {
     expect_models_match_soup(soup, rays, t);
 }
 
+// Rays at the unit sphere, one from add(i, d, noise, rays) for each random direction d,
+// in every model and triangle test; most of them meet it.
+template <class Add>
+void expect_sphere_rays_match_soup(std::uint64_t seed, std::size_t n, Add&& add) {
+  const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
+  const TriangleSoup soup(m.positions, m.indices);
+  scenes::Rng rng(seed);
+  scenes::RaySet rays;
+  std::normal_distribution<float> g;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d{g(rng), g(rng), g(rng)};
+    add(i, d, [&] { return g(rng); }, rays);
+  }
+  const Result hits = run(soup, rays, TriangleTest::watertight, Isa::best, false, Layout::automatic);
+  EXPECT_GT(std::count_if(hits.any.begin(), hits.any.end(), [](std::uint8_t a) { return a != 0; }),
+            static_cast<std::ptrdiff_t>(rays.size() / 2));
+  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+}
+
 TEST(Models, RaysFromFarAwayAndFromInsideMatchTheSoup) {
   // origins beyond 64 times the scene's size take the blocks path in the embree model;
   // origins inside the sphere start between its sheets
-  const scenes::Mesh m = scenes::sphere(3, {0.f, 0.f, 0.f}, 1.f);
-  const TriangleSoup soup(m.positions, m.indices);
-  scenes::Rng rng(12);
-  scenes::RaySet rays;
-  std::normal_distribution<float> g;
-  for (std::size_t i = 0; i < scaled(4000); ++i) {
-    const Vec3 d{g(rng), g(rng), g(rng)};
+  expect_sphere_rays_match_soup(12, scaled(4000), [](std::size_t i, Vec3 d, auto&& noise, scenes::RaySet& rays) {
     const float far = i % 2 ? 1e3f : 0.2f;
-    rays.add({-far * d.x + 0.01f * g(rng), -far * d.y + 0.01f * g(rng), -far * d.z + 0.01f * g(rng)}, d, i % 3 ? 0.f : -5.f);
-  }
-  for (TriangleTest t : all_triangle_tests) expect_models_match_soup(soup, rays, t);
+    rays.add({-far * d.x + 0.01f * noise(), -far * d.y + 0.01f * noise(), -far * d.z + 0.01f * noise()}, d,
+             i % 3 ? 0.f : -5.f);
+  });
+}
+
+TEST(Models, DirectionsOfAnyLengthMatchTheSoup) {
+  // Embree refuses (and asserts on) a direction component past its FLT_LARGE, 1.8e18,
+  // and takes one below 1e-18 as +1e-18 whatever its sign; the embree model hands it
+  // each direction scaled to a largest component in [1, 2) (libFuzzer found the abort)
+  expect_sphere_rays_match_soup(21, scaled(3000), [](std::size_t i, Vec3 d, auto&& noise, scenes::RaySet& rays) {
+    const float length = i % 3 == 0 ? 1e20f : i % 3 == 1 ? 1e30f : 1e-30f;  // t about 1 / length
+    rays.add({-2 * d.x + 0.1f * noise(), -2 * d.y + 0.1f * noise(), -2 * d.z + 0.1f * noise()},
+             {length * d.x, length * d.y, length * d.z});
+  });
 }
 
 // Model::automatic's soup tests each ray packet against the soup's padded box before the

@@ -188,6 +188,25 @@ TEST_P(TriangleCases, TheUnitCaseHoldsAtEveryScaleFrom2ToTheMinus45To2ToThe40) {
   }
 }
 
+// A triangle 2^-30 across, seen along directions of every length from 2^-60 to 2^60: t
+// is the distance over the length, and nothing else changes. (watertight once scaled its
+// depths by 1/d before summing them, and on the longest rays they underflowed to t = 0.)
+TEST_P(TriangleCases, TheSmallCaseHoldsForDirectionsOfEveryLengthFrom2ToTheMinus60To2ToThe60) {
+  const float s = 0x1p-30f;
+  const std::vector<Vec3> tri = {{0, 0, 0}, {s, 0, 0}, {0, s, 0}};
+  for (int e = -60; e <= 60; e += 10) {
+    const float length = std::ldexp(1.f, e);
+    SCOPED_TRACE("direction 2^" + std::to_string(e));
+    const Hits h = one({0.25f * s, 0.5f * s, s}, {0, 0, -length}, 0.f, inf, false, tri);
+    ASSERT_EQ(h.prim[0], 0u);
+    EXPECT_NEAR(h.t[0] * length / s, 1.f, 1e-6f);
+    EXPECT_NEAR(h.u[0], 0.25f, 1e-6f);
+    EXPECT_NEAR(h.v[0], 0.5f, 1e-6f);
+    // a segment ending short of the triangle misses it
+    expect_miss(one({0.25f * s, 0.5f * s, s}, {0, 0, -length}, 0.f, 0.5f * s / length, false, tri));
+  }
+}
+
 std::vector<Param> all_params() {
   std::vector<Param> out;
   for (TriangleTest t : all_triangle_tests)

@@ -38,14 +38,18 @@ inline float max_abs3(float a, float b, float c) {
   return x > y ? (x > z ? x : z) : (y > z ? y : z);
 }
 
-// The depth margins of one ray (see above).
+// The depth margins of one ray (see above). The absolute one is at least 2^-148: a t
+// below float's least subnormal rounds to 0, however exact the rest (a ray of length
+// 2^127 met a triangle 10^-12 away at t = -1.4e-50, which the kernel gives as -0, inside
+// [0, tfar]; the embree model's double clip had culled it).
 struct DepthMargin {
   float rel;
   float scale;  // abs (|o| + R) / |d|, in units of t
   DepthMargin(const RayView& r, std::size_t i, float extent, float rel_, float abs_)
       : rel(rel_),
-        scale(abs_ * (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) + extent) /
-              max_abs3(r.dir_x[i], r.dir_y[i], r.dir_z[i])) {}
+        scale(simd::max(abs_ * (max_abs3(r.org_x[i], r.org_y[i], r.org_z[i]) + extent) /
+                            max_abs3(r.dir_x[i], r.dir_y[i], r.dir_z[i]),
+                        0x1p-148f)) {}
   float below(float t) const { return t - rel * simd::abs(t) - scale; }
   float above(float t) const { return t + rel * simd::abs(t) + scale; }
 };

@@ -48,7 +48,7 @@ struct LeafContext {
   RTCIntersectContext rtc;
   LeafFn leaf;
   void* state;
-  float shift;
+  float shift, scale;
 };
 
 struct BoundsData {
@@ -69,12 +69,13 @@ void block_bounds(const RTCBoundsFunctionArguments* args) {
 void block_intersect(const RTCIntersectFunctionNArguments* args) {
   if (args->valid[0] != -1) return;
   auto* ctx = reinterpret_cast<LeafContext*>(args->context);
-  ctx->leaf(ctx->state, args->primID, RTCRayN_tfar(reinterpret_cast<RTCRayN*>(args->rayhit), args->N, 0), ctx->shift);
+  ctx->leaf(ctx->state, args->primID, RTCRayN_tfar(reinterpret_cast<RTCRayN*>(args->rayhit), args->N, 0), ctx->shift,
+            ctx->scale);
 }
 void block_occluded(const RTCOccludedFunctionNArguments* args) {
   if (args->valid[0] != -1) return;
   auto* ctx = reinterpret_cast<LeafContext*>(args->context);
-  ctx->leaf(ctx->state, args->primID, RTCRayN_tfar(args->ray, args->N, 0), ctx->shift);
+  ctx->leaf(ctx->state, args->primID, RTCRayN_tfar(args->ray, args->N, 0), ctx->shift, ctx->scale);
 }
 
 }  // namespace
@@ -112,6 +113,9 @@ std::unique_ptr<EmbreeBvh, BvhDeleter> build_bvh(const Blocks& blocks, float ext
   for (int a = 0; a < 3; ++a)
     if (!(std::fabs(bvh->lo[a]) < embree_coordinate_limit && std::fabs(bvh->hi[a]) < embree_coordinate_limit))
       return bvh;
+  // (Embree's t is a distance along the ray: of the scene's scale, which then stays
+  // clear of float's subnormals)
+  if (!(extent >= 0x1p-100f)) return bvh;
   bvh->covers = true;
   // Embree calls the bounds function during the commit only
   BoundsData bounds{&blocks, pad};
@@ -214,24 +218,28 @@ void bvh_trace(const EmbreeBvh& bvh, LeafFn leaf, void* state, const float org[3
     leave = std::min(leave, std::max(t0, t1));
   }
   if (!(enter <= leave)) return;
-  // a tiny direction component makes t huge: keep both ends representable as floats
+  // (a tiny direction makes t huge, past float; Embree's t below is of the scene's scale)
   constexpr double big = std::numeric_limits<float>::max();
-  enter = std::clamp(enter, -big, big), leave = std::clamp(leave, -big, big);
   LeafContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.leaf = leaf;
   ctx.state = state;
-  ctx.shift = static_cast<float>(enter);
-  const double shift = ctx.shift;  // the t that Embree's t = 0 stands for
+  // the direction by 2^-e (exact: a subnormal largest component takes e = -126), and
+  // Embree's t = the ray's t * 2^e - shift
+  const float largest = std::max({std::fabs(dir[0]), std::fabs(dir[1]), std::fabs(dir[2])});
+  const int e = std::max(std::ilogb(largest), -126);
+  ctx.scale = std::ldexp(1.f, e);
+  ctx.shift = static_cast<float>(std::ldexp(enter, e));
+  const double shift = std::ldexp(double(ctx.shift), -e);  // the ray's t at Embree's t = 0
   RTCRayHit rh;
   RTCRay& r = rh.ray;
   const auto to_float = [&](double x) { return static_cast<float>(std::clamp(x, -big, big)); };
   r.org_x = to_float(org[0] + shift * dir[0]);
   r.org_y = to_float(org[1] + shift * dir[1]);
   r.org_z = to_float(org[2] + shift * dir[2]);
-  r.dir_x = dir[0], r.dir_y = dir[1], r.dir_z = dir[2];
+  r.dir_x = std::ldexp(dir[0], -e), r.dir_y = std::ldexp(dir[1], -e), r.dir_z = std::ldexp(dir[2], -e);
   r.tnear = 0.f;
-  r.tfar = to_float(std::nextafter(leave - shift, HUGE_VAL));
+  r.tfar = static_cast<float>(std::nextafter(std::ldexp(leave, e) - ctx.shift, HUGE_VAL));  // inf past float
   r.time = 0.f, r.mask = 0xffffffffu, r.id = 0, r.flags = 0;
   if (any_hit) {
     rtcOccluded1(bvh.scene, &ctx.rtc, &r);

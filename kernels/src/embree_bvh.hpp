@@ -41,13 +41,19 @@ inline constexpr float bvh_pad = 0x1p-12f;
 inline constexpr float bvh_origin_limit = 64.f;
 
 // Called for each block whose box the ray's segment enters, in Embree's order, with
-// Embree's t = the ray's t - shift. It may lower tfar (closest hit) or set it to -inf (any
-// hit found: traversal stops).
-using LeafFn = void (*)(void* state, unsigned block, float& tfar, float shift);
+// Embree's t = the ray's t * scale - shift. It may lower tfar (closest hit) or set it to
+// -inf (any hit found: traversal stops).
+using LeafFn = void (*)(void* state, unsigned block, float& tfar, float shift, float scale);
 
 // One ray through the BVH: org + t dir for t in [tnear, tfar]. Embree gets the ray from
 // the point where it enters the scene's box (so that its tnear is >= 0 and its origin
-// near the scene), computed in double and rounded once.
+// near the scene), computed in double and rounded once, and its direction times a power
+// of two, 1 / scale, that brings the largest component into [1, 2): Embree refuses (and
+// asserts on) a component past 1.8e18, and takes one below 1e-18 as +1e-18 whatever its
+// sign, which on a ray as short as 10^-37 per unit t turned it around. Embree's t is then
+// a distance along the ray, so shift (where Embree's t = 0 is) and every tfar are floats
+// of the scene's scale, not of t's (a box entry at t = -1.9e-46 on a ray of length 7.7e26
+// had rounded to 0 and cut the segment short). A scene of extent below 2^-100 gets no BVH.
 void bvh_trace(const EmbreeBvh& bvh, LeafFn leaf, void* state, const float org[3], const float dir[3], float tnear,
                float tfar, bool any_hit);
 

@@ -461,12 +461,12 @@ struct EmbreeLeaf {
 
   // (the block's test inlined here, where it has its one call site: Embree's callback
   // is a call of its own already)
-  POLYHIT_FLATTEN static void call(void* state, unsigned block, float& tfar, float shift) {
+  POLYHIT_FLATTEN static void call(void* state, unsigned block, float& tfar, float shift, float scale) {
     auto& self = *static_cast<EmbreeLeaf*>(state);
     if (!self.tracer.get().test_block(block)) return;
     if constexpr (Tracer::any_hit) tfar = -simd::inf;  // Embree's signal: occluded, stop
     else if constexpr (Segment::depth) {
-      const float limit = self.segment.limit(self.tracer.best_t()) - shift;
+      const float limit = self.segment.limit(self.tracer.best_t()) * scale - shift;
       tfar = limit < tfar ? limit : tfar;
     }
   }

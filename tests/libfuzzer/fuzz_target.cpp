@@ -2,7 +2,7 @@
 // parsers, and as floats for rays and primitives to every kernel. It checks for no crash,
 // no undefined behaviour (under ASan + UBSan), no NaN or out-of-range output, and the
 // scalar path equal to every SIMD ISA, bit for bit; all hits that agree with the closest
-// hit; point-in-mesh that agrees between ISAs.
+// hit; point-in-mesh that agrees between ISAs and scene models.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -33,8 +33,16 @@ struct Out {
   HitView view() { return {t.data(), u.data(), v.data(), prim.data(), t.size(), fan.data()}; }
 };
 
+// What is being compared, for the message of a failed check.
+std::string where;
+
 void same(const Out& a, const Out& b) {
   for (std::size_t i = 0; i < a.t.size(); ++i) {
+    if (a.prim[i] != b.prim[i] || a.fan[i] != b.fan[i] || std::bit_cast<std::uint32_t>(a.t[i]) != std::bit_cast<std::uint32_t>(b.t[i]) ||
+        std::bit_cast<std::uint32_t>(a.u[i]) != std::bit_cast<std::uint32_t>(b.u[i]) ||
+        std::bit_cast<std::uint32_t>(a.v[i]) != std::bit_cast<std::uint32_t>(b.v[i]))
+      std::fprintf(stderr, "fuzz target: %s, ray %zu: prim %u t %a u %a v %a, scalar: prim %u t %a u %a v %a\n", where.c_str(), i,
+                   b.prim[i], b.t[i], b.u[i], b.v[i], a.prim[i], a.t[i], a.u[i], a.v[i]);
     check(a.prim[i] == b.prim[i] && a.fan[i] == b.fan[i], "prim differs from scalar");
     check(std::bit_cast<std::uint32_t>(a.t[i]) == std::bit_cast<std::uint32_t>(b.t[i]), "t differs from scalar");
     check(std::bit_cast<std::uint32_t>(a.u[i]) == std::bit_cast<std::uint32_t>(b.u[i]), "u differs from scalar");
@@ -64,15 +72,24 @@ void every_isa(const Soup& soup, const RayView& rays, Test test) {
     return;  // a convex-only test on a non-convex polygon: refused, as documented
   }
   sane(ref, rays);
+  const auto matches = [&] {
+    Out out(rays.count);
+    intersect(soup, rays, out.view(), o);
+    same(ref, out);
+    std::vector<std::uint8_t> any(rays.count);
+    occluded(soup, rays, any, o);
+    for (std::size_t i = 0; i < rays.count; ++i) check(any[i] == (ref.prim[i] != no_hit), "occluded != intersect");
+  };
+  const auto describe = [&] {
+    where = std::string(to_string(test)) + ", " + std::to_string(soup.size()) + " primitives, " +
+            std::string(to_string(o.isa)) + ", model " + std::string(to_string(o.model)) + ", " +
+            (o.layout == Layout::ray_packets ? "ray packets" : "primitive lanes");
+  };
   for (Isa isa : supported_isas())
     for (Layout layout : {Layout::ray_packets, Layout::primitive_lanes}) {
-      Out out(rays.count);
       o.isa = isa, o.layout = layout;
-      intersect(soup, rays, out.view(), o);
-      same(ref, out);
-      std::vector<std::uint8_t> any(rays.count);
-      occluded(soup, rays, any, o);
-      for (std::size_t i = 0; i < rays.count; ++i) check(any[i] == (ref.prim[i] != no_hit), "occluded != intersect");
+      describe();
+      matches();
     }
   // every hit: sorted, in range, and the first one is the closest hit
   AllHits all;

@@ -8,23 +8,20 @@
 // keep their digits when the triangle is far from the origin.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/simd/plane.hpp"
+#include "polyhit/triangle/scaled_normal.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
 
 struct Barycentric : simd::PlainRay {
-  // Stored per triangle: A, B - A, C - A, n = 2^s (B-A) x (C-A), and 1/(n.(B-A) x (C-A)).
-  // The power of two s brings n's largest component into [1, 2): |(B-A) x (C-A)| is twice
-  // the area, so its square would overflow float from a triangle 10^10 across and
-  // underflow from 10^-10. Both areas' ratio keeps the same bits (rounding commutes with
-  // the scaling), and t too (homogeneous in n).
+  // Stored per triangle: A, B - A, C - A, n = 2^s (B-A) x (C-A) (scaled_normal.hpp: else
+  // n.n leaves float for a triangle 10^10 across, or 10^-10), and 1/(n.(B-A) x (C-A)).
   enum Field { ax, ay, az, bx, by, bz, cx, cy, cz, nx, ny, nz, inv_nn, field_count };
   static constexpr bool buckets_rays_by_axis = false;
   static constexpr bool groups_prims_by_axis = false;
@@ -32,10 +29,7 @@ struct Barycentric : simd::PlainRay {
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
     const simd::V3<float> a = simd::v3(p[0]), e1 = simd::v3(p[1]) - a, e2 = simd::v3(p[2]) - a;
-    simd::V3<float> n = simd::cross(e1, e2);
-    const float largest = std::max({std::abs(n[0]), std::abs(n[1]), std::abs(n[2])});
-    const int s = largest > 0.f && std::isfinite(largest) ? -std::ilogb(largest) : 0;
-    for (int a = 0; a < 3; ++a) n[a] = std::ldexp(n[a], s);
+    const auto [n, s] = scaled_normal(e1, e2);
     const float nn = simd::dot(n, n);  // 2^s times n.((B-A) x (C-A))
     const float inv = nn > 0.f ? std::ldexp(1.f / nn, s) : 0.f;
     const float values[field_count] = {p[0].x, p[0].y, p[0].z, e1[0], e1[1], e1[2], e2[0], e2[1], e2[2],

@@ -11,12 +11,14 @@
 #include "polyhit/simd/lanes.hpp"
 #include "polyhit/simd/plain_ray.hpp"
 #include "polyhit/simd/plane.hpp"
+#include "polyhit/triangle/scaled_normal.hpp"
 #include "polyhit/types.hpp"
 
 namespace polyhit::triangle {
 
 struct Halfspace : simd::PlainRay {
-  // Stored per triangle: A and n (the plane), the projected b - a and c - a, and the
+  // Stored per triangle: A and n (the plane; scaled by a power of two, scaled_normal.hpp),
+  // the projected b - a and c - a, and the
   // edges e0 = b-a, e1 = c-b, e2 = a-c (negated when the projection is clockwise).
   // The dropped axis is the primitive's key, uniform in every packet and SoA block.
   enum Field { ax, ay, az, nx, ny, nz, b0, b1, c0, c1, e00, e01, e10, e11, e20, e21, field_count };
@@ -26,7 +28,7 @@ struct Halfspace : simd::PlainRay {
 
   static int pack(const std::array<Vec3, 3>& p, float* out) {
     const simd::V3<float> a = simd::v3(p[0]), e1 = simd::v3(p[1]) - a, e2 = simd::v3(p[2]) - a;
-    const simd::V3<float> n = simd::cross(e1, e2);
+    const simd::V3<float> n = scaled_normal(e1, e2).n;  // (the plane's t needs no more)
     const int d = polyhit::dominant_axis(n[0], n[1], n[2]);
     const int i = (d + 1) % 3, j = (d + 2) % 3;  // keeps (i, j, d) right-handed
     // the projected vertices relative to A: (0, 0), b, c

@@ -92,9 +92,11 @@ struct Watertight {
       return valid;
     }
 
-    // calculate scaled z-coordinates of the vertices and the hit distance
-    const F T = U * (rd.sz * Akz) + V * (rd.sz * Bkz) + W * (rd.sz * Ckz);
-    const F t = T / det;
+    // the hit distance from the vertices' depths along the ray
+    // (the depths unscaled, and 1/d_kz applied once, last: scaled first, a ray of length
+    // 10^12 made T about 10^-48 on a triangle 10^-12 across, which underflowed to t = 0)
+    const F T = U * Akz + V * Bkz + W * Ckz;
+    const F t = (T / det) * rd.sz;
     valid = valid & (t >= r.tnear) & (t <= r.tfar);
 
     hit.t = t;

@@ -3,6 +3,8 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -225,21 +227,25 @@ void bvh_trace(const EmbreeBvh& bvh, LeafFn leaf, void* state, const float org[3
   ctx.leaf = leaf;
   ctx.state = state;
   // the direction by 2^-e (exact: a subnormal largest component takes e = -126), and
-  // Embree's t = the ray's t * 2^e - shift
+  // Embree's t = the ray's t * 2^e - shift. (Powers of two by their bits: ilogb and
+  // ldexp, calls into libm, cost the spot bench 5-7%.)
   const float largest = std::max({std::fabs(dir[0]), std::fabs(dir[1]), std::fabs(dir[2])});
-  const int e = std::max(std::ilogb(largest), -126);
-  ctx.scale = std::ldexp(1.f, e);
-  ctx.shift = static_cast<float>(std::ldexp(enter, e));
-  const double shift = std::ldexp(double(ctx.shift), -e);  // the ray's t at Embree's t = 0
+  const int e = std::max(int(std::bit_cast<std::uint32_t>(largest) >> 23), 1) - 127;
+  const auto pow2 = [](int k) { return std::bit_cast<double>(std::uint64_t(1023 + k) << 52); };
+  const double up = pow2(e), down = pow2(-e);
+  ctx.scale = static_cast<float>(up);
+  ctx.shift = static_cast<float>(enter * up);
+  const double shift = double(ctx.shift) * down;  // the ray's t at Embree's t = 0
   RTCRayHit rh;
   RTCRay& r = rh.ray;
   const auto to_float = [&](double x) { return static_cast<float>(std::clamp(x, -big, big)); };
   r.org_x = to_float(org[0] + shift * dir[0]);
   r.org_y = to_float(org[1] + shift * dir[1]);
   r.org_z = to_float(org[2] + shift * dir[2]);
-  r.dir_x = std::ldexp(dir[0], -e), r.dir_y = std::ldexp(dir[1], -e), r.dir_z = std::ldexp(dir[2], -e);
+  r.dir_x = static_cast<float>(dir[0] * down), r.dir_y = static_cast<float>(dir[1] * down),
+  r.dir_z = static_cast<float>(dir[2] * down);
   r.tnear = 0.f;
-  r.tfar = static_cast<float>(std::nextafter(std::ldexp(leave, e) - ctx.shift, HUGE_VAL));  // inf past float
+  r.tfar = static_cast<float>(std::nextafter(leave * up - ctx.shift, HUGE_VAL));  // inf past float
   r.time = 0.f, r.mask = 0xffffffffu, r.id = 0, r.flags = 0;
   if (any_hit) {
     rtcOccluded1(bvh.scene, &ctx.rtc, &r);

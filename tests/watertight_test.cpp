@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/scenes.hpp"
+#include "support/identity.hpp"
 #include "support/rays.hpp"
 
 namespace polyhit::testing {
@@ -94,18 +95,17 @@ INSTANTIATE_TEST_SUITE_P(Offsets, Watertight, ::testing::Values(1.f, 1e3f, 1e5f)
 // squared fits) can say whether the edge crosses. Every ISA and scene model agrees.
 template <class Soup, class Test>
 void expect_in_every_model(const Soup& soup, Vec3 o, Vec3 d, Test test, bool hit, float t) {
-  Rays rays;
+  scenes::RaySet rays;
   rays.add(o, d);
   for (Model model : {Model::soup, Model::blocks, Model::embree})
     for (Isa isa : supported_isas())
       for (Layout layout : {Layout::ray_packets, Layout::primitive_lanes}) {
-        Hits h(rays.size());
-        Options<Test> o;
-        o.test = test, o.isa = isa, o.layout = layout, o.model = model;
-        intersect(soup, rays.view(), h.view(), o);
-        SCOPED_TRACE(std::string(to_string(model)) + " " + std::string(to_string(isa)));
-        ASSERT_EQ(h.hit(0), hit);
-        if (hit) EXPECT_EQ(h.t[0], t);
+        const Result r = run(soup, rays, test, isa, false, layout, model);
+        SCOPED_TRACE(std::string(to_string(model)) + " " + std::string(to_string(isa)) +
+                     (layout == Layout::ray_packets ? " ray packets" : " primitive lanes"));
+        ASSERT_EQ(r.hits.hit(0), hit);
+        EXPECT_EQ(r.any[0] != 0, hit);
+        if (hit) EXPECT_EQ(r.hits.t[0], t);
       }
 }
 

@@ -37,16 +37,17 @@ struct Out {
 std::string where;
 
 void same(const Out& a, const Out& b) {
+  const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
   for (std::size_t i = 0; i < a.t.size(); ++i) {
-    if (a.prim[i] != b.prim[i] || a.fan[i] != b.fan[i] || std::bit_cast<std::uint32_t>(a.t[i]) != std::bit_cast<std::uint32_t>(b.t[i]) ||
-        std::bit_cast<std::uint32_t>(a.u[i]) != std::bit_cast<std::uint32_t>(b.u[i]) ||
-        std::bit_cast<std::uint32_t>(a.v[i]) != std::bit_cast<std::uint32_t>(b.v[i]))
-      std::fprintf(stderr, "fuzz target: %s, ray %zu: prim %u t %a u %a v %a, scalar: prim %u t %a u %a v %a\n", where.c_str(), i,
-                   b.prim[i], b.t[i], b.u[i], b.v[i], a.prim[i], a.t[i], a.u[i], a.v[i]);
-    check(a.prim[i] == b.prim[i] && a.fan[i] == b.fan[i], "prim differs from scalar");
-    check(std::bit_cast<std::uint32_t>(a.t[i]) == std::bit_cast<std::uint32_t>(b.t[i]), "t differs from scalar");
-    check(std::bit_cast<std::uint32_t>(a.u[i]) == std::bit_cast<std::uint32_t>(b.u[i]), "u differs from scalar");
-    check(std::bit_cast<std::uint32_t>(a.v[i]) == std::bit_cast<std::uint32_t>(b.v[i]), "v differs from scalar");
+    const char* differs = a.prim[i] != b.prim[i] || a.fan[i] != b.fan[i] ? "prim differs from scalar"
+                          : bits(a.t[i]) != bits(b.t[i])                  ? "t differs from scalar"
+                          : bits(a.u[i]) != bits(b.u[i])                  ? "u differs from scalar"
+                          : bits(a.v[i]) != bits(b.v[i])                  ? "v differs from scalar"
+                                                                          : nullptr;
+    if (!differs) continue;
+    std::fprintf(stderr, "fuzz target: %s, ray %zu: prim %u t %a u %a v %a, scalar: prim %u t %a u %a v %a\n", where.c_str(), i,
+                 b.prim[i], b.t[i], b.u[i], b.v[i], a.prim[i], a.t[i], a.u[i], a.v[i]);
+    check(false, differs);
   }
 }
 
@@ -72,24 +73,17 @@ void every_isa(const Soup& soup, const RayView& rays, Test test) {
     return;  // a convex-only test on a non-convex polygon: refused, as documented
   }
   sane(ref, rays);
-  const auto matches = [&] {
-    Out out(rays.count);
-    intersect(soup, rays, out.view(), o);
-    same(ref, out);
-    std::vector<std::uint8_t> any(rays.count);
-    occluded(soup, rays, any, o);
-    for (std::size_t i = 0; i < rays.count; ++i) check(any[i] == (ref.prim[i] != no_hit), "occluded != intersect");
-  };
-  const auto describe = [&] {
-    where = std::string(to_string(test)) + ", " + std::to_string(soup.size()) + " primitives, " +
-            std::string(to_string(o.isa)) + ", model " + std::string(to_string(o.model)) + ", " +
-            (o.layout == Layout::ray_packets ? "ray packets" : "primitive lanes");
-  };
   for (Isa isa : supported_isas())
     for (Layout layout : {Layout::ray_packets, Layout::primitive_lanes}) {
+      Out out(rays.count);
       o.isa = isa, o.layout = layout;
-      describe();
-      matches();
+      where = std::string(to_string(test)) + ", " + std::to_string(soup.size()) + " primitives, " +
+              std::string(to_string(isa)) + (layout == Layout::ray_packets ? ", ray packets" : ", primitive lanes");
+      intersect(soup, rays, out.view(), o);
+      same(ref, out);
+      std::vector<std::uint8_t> any(rays.count);
+      occluded(soup, rays, any, o);
+      for (std::size_t i = 0; i < rays.count; ++i) check(any[i] == (ref.prim[i] != no_hit), "occluded != intersect");
     }
   // every hit: sorted, in range, and the first one is the closest hit
   AllHits all;

@@ -369,9 +369,12 @@ TEST(Models, AutomaticsSoupBoxTestLosesNoHit) {
 // Packets that few of their rays reach: automatic's soup traces those rays alone, in
 // primitive lanes, and must still give the brute-force soup's answers. Each ray at the box
 // (rays_at_the_box) is followed by three that start outside it and head away from its
-// centre, so that they never enter it.
+// centre, so that they never enter it. Three tiles a side (108 triangles, 54 quads) has
+// the rays alone test every block; four (192 triangles in 12 blocks) sends the triangles'
+// through the blocks model's box list, which a soup of 8 blocks or more takes.
 TEST(Models, AutomaticsSoupTracesTheFewRaysThatReachItAlone) {
-  for_each_tiled_cube(3, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
+  for (int tiles : {3, 4})
+  for_each_tiled_cube(tiles, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
     for (std::size_t size : {tris.size(), quads.size()}) ASSERT_EQ(choose_model(Model::automatic, size), Model::soup);
     const scenes::RaySet at = rays_at_the_box(c.lo, c.hi, scaled(3000), 51);
     const Vec3 mid{(c.lo.x + c.hi.x) / 2, (c.lo.y + c.hi.y) / 2, (c.lo.z + c.hi.z) / 2};
@@ -470,6 +473,23 @@ TEST(Models, BlocksBoundCameraPacketsByTheirRaysSpread) {
       SCOPED_TRACE(std::string(to_string(model)));
       for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, model);
       for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, model);
+    }
+  });
+}
+
+// automatic's embree model (more than soup_max_prims primitives) sends a packet whose rays
+// enter by the same planes, as camera and parallel tiles do, through its blocks' packet
+// path rather than Embree ray by ray: the soup's answers bit for bit, closest and any hit,
+// for every test. (Seven tiles a side: 588 triangles and 294 quads, in a few dozen of
+// Embree's SAH leaves.)
+TEST(Models, AutomaticsEmbreeTakesCoherentPacketsThroughItsBlocks) {
+  for_each_tiled_cube(7, [](const Cube& c, const TriangleSoup& tris, const PolygonSoup& quads) {
+    for (std::size_t size : {tris.size(), quads.size()}) ASSERT_EQ(choose_model(Model::automatic, size), Model::embree);
+    for (Tile kind : {Tile::camera, Tile::parallel}) {
+      SCOPED_TRACE(kind == Tile::camera ? "camera" : "parallel");
+      const scenes::RaySet rays = ray_tiles(c.lo, c.hi, scaled(4000), 62, kind);
+      for (TriangleTest t : all_triangle_tests) expect_packets_match_soup(tris, rays, t, Model::automatic);
+      for (PolygonTest t : all_polygon_tests) expect_packets_match_soup(quads, rays, t, Model::automatic);
     }
   });
 }

@@ -55,6 +55,9 @@ struct Job {
   // padded box, which a packet's rays are tested against first (soup_box.hpp); null for
   // brute force
   const SceneBox* scene_box = nullptr;
+  // automatic's embree model: its coherent ray packets take the blocks' packet path over
+  // the model's own blocks (scene_drivers.hpp, coherent_max_blocks)
+  bool coherent_blocks = false;
 };
 
 // Run a job with the kernels of one architecture. The per-ISA translation units

@@ -48,6 +48,11 @@ enum class Grouping { morton, sah };
 // The blocks model traces ray packets through at most this many blocks (scene_drivers.hpp),
 // and only then keeps each primitive's box (Blocks::prim_box).
 inline constexpr std::size_t packet_max_blocks = 16;
+// automatic's embree model sends coherent packets through its blocks (the blocks model's
+// packet path, a pass over every block's box per packet) up to this many blocks: measured
+// on polyhit-bench's model/auto cases, coherent rays, 1.5x the embree model at 92 blocks
+// (K = 1,024) and 0.65-0.8x at 375 (K = 4,096); 128 is between (README, "Scene models").
+inline constexpr std::size_t coherent_max_blocks = 128;
 Blocks spatial_blocks(const Prepared& P, const std::vector<Bounds>& bounds, Grouping grouping, float& extent);
 
 struct EmbreeBvh;

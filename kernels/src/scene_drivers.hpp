@@ -202,14 +202,21 @@ void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M 
 // a packet with no ray left writes its misses by packet stores, and the rest go one at a
 // time through trace(i, tracer). Miss-heavy rays then cost a box test per packet, not
 // each its own set-up.
-template <class Method, bool AnyHit, class Arch, class Trace>
-void scene_box_packets(const Job& job, Trace&& trace) {
+// whole(lanes_in, valid, key, any, ids, m, wrote, queue, best), where given, may take a
+// packet whole first: true, with its result in best.
+template <class Method, bool AnyHit, class Arch, class Trace, class Whole = std::nullptr_t>
+void scene_box_packets(const Job& job, Trace&& trace, Whole&& whole = nullptr) {
   using M = typename lanes<Arch>::M;
   using Tracer = BlockTracer<Method, AnyHit, Arch>;
   with_refine_queue<Tracer>(job, [&](QueuePtr<Tracer> queue) {
     run_ray_packets<Method, AnyHit, Arch>(
-        job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M&, auto&& ids, std::size_t m, bool& wrote) {
+        job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m,
+                 bool& wrote) {
           if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+          if constexpr (!std::is_same_v<std::remove_cvref_t<Whole>, std::nullptr_t>) {
+            Best<Arch> best;
+            if (whole(lanes_in, valid, key, any, ids, m, wrote, queue, best)) return best;
+          }
           if (simd::any(valid)) {
             trace_lanes_alone<Tracer, Arch>(job, *job.spatial, valid, ids(), m, key, queue, trace);
             wrote = true;
@@ -234,6 +241,12 @@ void scene_box_packets(const Job& job, Trace&& trace) {
 // ray, since each packet's pass over every box then costs more than packets save. (Both
 // measured: polyhit-bench's model/blocks cases at K = 1 to 4,096, README, "Scene models".)
 inline constexpr std::size_t ray_own_cost = 3;
+
+// The soup's rays alone go through the blocks model's box list from this many blocks on,
+// and test every block below: measured on polyhit-bench's model/auto cases, miss-heavy
+// incoherent rays, the list cost 0.77x at one block and 0.91x at 4, and gave 1.36x at 16
+// (README, "Scene models"); 8 is between, unmeasured.
+inline constexpr std::size_t alone_box_list_min_blocks = 8;
 
 // The soup's step for one packet, once its lanes `valid` are those that may reach the
 // soup's box: brute force, or its few rays alone.
@@ -263,10 +276,17 @@ struct SoupPackets {
     if (!alone(valid))
       return trace_packet<Method, AnyHit, Arch>(job.cull, *job.prims, job.first, job.last, lanes_in, valid, key, any);
     if (reach) {
-      const auto all_blocks = [&](std::size_t, LazyTracer<Tracer>& tracer) {
-        for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
-      };
-      trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, all_blocks);
+      if (B.blocks.size() >= alone_box_list_min_blocks) {
+        // through the blocks model's box list (automatic's soup holds its blocks:
+        // submit.hpp), which skips the blocks a ray's line misses
+        const auto box_list = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_box_list<Arch>(job, i, tracer); };
+        trace_lanes_alone<Tracer, Arch>(job, *job.spatial, valid, ids(), m, key, queue, box_list);
+      } else {
+        const auto all_blocks = [&](std::size_t, LazyTracer<Tracer>& tracer) {
+          for (std::size_t b = 0; b < B.blocks.size() && !tracer.done(); ++b) tracer.test_block(b);
+        };
+        trace_lanes_alone<Tracer, Arch>(job, B, valid, ids(), m, key, queue, all_blocks);
+      }
       wrote = true;
     }
     return Best<Arch>{};  // no ray reaches the box: every lane's miss
@@ -307,7 +327,7 @@ class BlockPackets {
   Best<Arch> trace(const simd::RayLanes<Arch>& lanes_in, const PacketBoxes<Method, Arch>& boxes, M valid, int key,
                    M& any, Ids&& ids, std::size_t m, bool& wrote, QueuePtr<Tracer> queue) const {
     const std::size_t n = n_;
-    M reached[packet_max_blocks];  // the lanes that may reach each block (the packet's first pass)
+    M reached[coherent_max_blocks];  // the lanes that may reach each block (the packet's first pass)
     // Broadcast when the blocks some ray may reach, times block_lanes, cost no more than
     // the (ray, block) pairs plus each ray's own cost. A block adds block_lanes to the one
     // or nothing, and at most m <= block_lanes to the other, so once lost the choice stays
@@ -397,7 +417,7 @@ class BlockPackets {
   const Blocks& S_;
   const Prepared& P_;
   std::size_t n_;
-  std::uint32_t filled_[packet_max_blocks];  // each block's lanes that hold a primitive
+  std::uint32_t filled_[coherent_max_blocks];  // each block's lanes that hold a primitive
 
   void box_of(std::size_t b, float (&lo)[3], float (&hi)[3]) const {
     for (int a = 0; a < 3; ++a) lo[a] = S_.box[a][b], hi[a] = S_.box[3 + a][b];
@@ -497,12 +517,34 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
   });
 }
 
-// Ray packets: the scene's box per packet, then Embree ray by ray.
+// A packet of at least `min_rays` rays that enter by the same planes on two slabs
+// (PacketSpan::shares_planes), as a camera's do, through the blocks' packet path: true,
+// with its result in best; false for any other packet, which is left as it was.
+template <class Method, bool AnyHit, class Arch, class Ids>
+bool coherent_through_blocks(const BlockPackets<Method, AnyHit, Arch>& blocks, const Job& job, int min_rays,
+                             const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid, int key,
+                             typename lanes<Arch>::M& any, Ids&& ids, std::size_t m, bool& wrote,
+                             QueuePtr<BlockTracer<Method, AnyHit, Arch>> queue, Best<Arch>& best) {
+  if (std::popcount(simd::lane_bits<Arch>(valid)) < min_rays) return false;
+  const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+  if (!PacketSpan<Method, Arch>::shares_planes(boxes, valid)) return false;
+  best = blocks.trace_apart(lanes_in, boxes, valid, key, any, ids, m, wrote, queue);
+  return true;
+}
+
+// Ray packets: the scene's box per packet, then Embree ray by ray; for automatic
+// (job.coherent_blocks), a coherent packet of a quarter of the lanes or more takes the
+// blocks' packet path over the model's blocks first.
 template <class Method, bool AnyHit, class Arch>
 POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
   using Tracer = BlockTracer<Method, AnyHit, Arch>;
-  scene_box_packets<Method, AnyHit, Arch>(
-      job, [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_embree<Arch>(job, i, tracer); });
+  const auto through_embree = [&](std::size_t i, LazyTracer<Tracer>& tracer) { trace_embree<Arch>(job, i, tracer); };
+  if (!job.coherent_blocks) return scene_box_packets<Method, AnyHit, Arch>(job, through_embree);
+  const BlockPackets<Method, AnyHit, Arch> blocks(job);
+  constexpr int min_rays = std::max<int>(1, int(lanes<Arch>::width) / 4);
+  scene_box_packets<Method, AnyHit, Arch>(job, through_embree, [&](auto&&... a) {
+    return coherent_through_blocks<Method, AnyHit, Arch>(blocks, job, min_rays, a...);
+  });
 }
 
 // automatic's soup: the step above for each packet, or for a coherent one the blocks
@@ -525,9 +567,10 @@ void run_soup_packets(const Job& job) {
           // share their entry planes on two slabs (PacketSpan): then its blocks' and its
           // primitives' boxes can drop most of the soup
           if (blocks && !soup.alone(valid)) {
-            const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
-            if (PacketSpan<Method, Arch>::shares_planes(boxes, valid))
-              return blocks->trace_apart(lanes_in, boxes, valid, key, any, ids, m, wrote, queue);
+            Best<Arch> best;
+            if (coherent_through_blocks<Method, AnyHit, Arch>(*blocks, job, 1, lanes_in, valid, key, any, ids, m, wrote,
+                                                              queue, best))
+              return best;
           }
           return soup.step(lanes_in, valid, key, any, ids, m, wrote, queue);
         });

@@ -147,6 +147,9 @@ void submit(const Soup& soup, PrimKind kind, const RayView& rays, const HitView*
     if (model == Model::embree) {
       job.bvh = &bvh_model(soup, options.test);
       job.model = SceneModel::embree;
+      // automatic: its coherent ray packets through the blocks (scene_drivers.hpp)
+      job.coherent_blocks = options.model == Model::automatic && layout == Layout::ray_packets &&
+                            spatial.blocks.blocks.size() <= coherent_max_blocks;
     }
   }
   if (rays.count) run(job, isa);

@@ -39,7 +39,8 @@ inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 //   the scene's padded box: a packet none of whose rays can reach it stores its misses.
 //   automatic: by primitive count, from measured crossovers (see choose_model); its soup
 //              first tests each packet of rays against the soup's padded box, and sends
-//              the few rays of a packet that reach it alone through the soup's blocks.
+//              the few rays of a packet that reach it alone through the soup's blocks
+//              (from 8 blocks on, through the blocks model's box list).
 enum class Model { automatic, soup, blocks, embree };
 
 // When a polygon's winding number about the ray's line counts as inside. Only
@@ -73,11 +74,12 @@ std::optional<Model> parse_model(std::string_view name);  // "auto", "soup", "bl
 // which Model::soup, asked for by name, does not; from soup_box_min_prims on it also
 // holds the blocks model's blocks, and a coherent packet (its rays entering by the same
 // planes on two axes) goes through them and their primitives' boxes.
-// From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was the
-// fastest at K = 16 and 64 on hit-heavy and miss-heavy rays; at K = 256 blocks, which
-// traces ray packets there, was 1.2-1.7x embree on every workload; from 1,024 embree was
-// the fastest.
-inline constexpr std::size_t soup_max_prims = 128;
+// From polyhit-bench's model/ family (README, "Scene models"): automatic's soup was
+// 0.83-1.0x the fastest model at K = 16 to 256 on every workload, once its coherent
+// packets took the blocks' path and, from 8 blocks on, its lone rays the blocks' box list
+// (at 256 the blocks model was 0.57x the soup on hit-heavy incoherent rays); from 1,024
+// embree was the fastest. So automatic never takes blocks: its range is the soup's.
+inline constexpr std::size_t soup_max_prims = 256;
 inline constexpr std::size_t blocks_max_prims = 256;
 // automatic's soup tests the box from this many primitives on: below, the test costs a
 // ray packet more than the kernel it can save (0.46-0.6x at one triangle).

@@ -40,7 +40,9 @@ inline constexpr PolygonTest default_test<PolygonTest> = PolygonTest::winding;
 //   automatic: by primitive count, from measured crossovers (see choose_model); its soup
 //              first tests each packet of rays against the soup's padded box, and sends
 //              the few rays of a packet that reach it alone through the soup's blocks
-//              (from 8 blocks on, through the blocks model's box list).
+//              (from 8 blocks on, through the blocks model's box list); past the
+//              soup, its embree model sends coherent packets through the blocks'
+//              packet path over its leaves (up to 128 of them).
 enum class Model { automatic, soup, blocks, embree };
 
 // When a polygon's winding number about the ray's line counts as inside. Only

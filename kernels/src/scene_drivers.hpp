@@ -202,8 +202,10 @@ void trace_lanes_alone(const Job& job, const Blocks& B, typename lanes<Arch>::M 
 // a packet with no ray left writes its misses by packet stores, and the rest go one at a
 // time through trace(i, tracer). Miss-heavy rays then cost a box test per packet, not
 // each its own set-up.
-// whole(lanes_in, valid, key, any, ids, m, wrote, queue, best), where given, may take a
-// packet whole first: true, with its result in best.
+// whole(lanes_in, boxes, valid, key, any, ids, m, wrote, queue, best), where given, may
+// take a packet whole first: true, with its result in best. (boxes: the packet's rays set
+// up for box tests, once, for the scene's box and for whole; job.extent is the scene
+// box's, both being the largest |coordinate| of the same primitives' bounds.)
 template <class Method, bool AnyHit, class Arch, class Trace, class Whole = std::nullptr_t>
 void scene_box_packets(const Job& job, Trace&& trace, Whole&& whole = nullptr) {
   using M = typename lanes<Arch>::M;
@@ -212,10 +214,11 @@ void scene_box_packets(const Job& job, Trace&& trace, Whole&& whole = nullptr) {
     run_ray_packets<Method, AnyHit, Arch>(
         job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m,
                  bool& wrote) {
-          if (job.scene_box) valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+          const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+          if (job.scene_box) valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
           if constexpr (!std::is_same_v<std::remove_cvref_t<Whole>, std::nullptr_t>) {
             Best<Arch> best;
-            if (whole(lanes_in, valid, key, any, ids, m, wrote, queue, best)) return best;
+            if (whole(lanes_in, boxes, valid, key, any, ids, m, wrote, queue, best)) return best;
           }
           if (simd::any(valid)) {
             trace_lanes_alone<Tracer, Arch>(job, *job.spatial, valid, ids(), m, key, queue, trace);
@@ -521,12 +524,12 @@ POLYHIT_FLATTEN void run_embree(const Job& job) {
 // (PacketSpan::shares_planes), as a camera's do, through the blocks' packet path: true,
 // with its result in best; false for any other packet, which is left as it was.
 template <class Method, bool AnyHit, class Arch, class Ids>
-bool coherent_through_blocks(const BlockPackets<Method, AnyHit, Arch>& blocks, const Job& job, int min_rays,
-                             const simd::RayLanes<Arch>& lanes_in, typename lanes<Arch>::M valid, int key,
-                             typename lanes<Arch>::M& any, Ids&& ids, std::size_t m, bool& wrote,
-                             QueuePtr<BlockTracer<Method, AnyHit, Arch>> queue, Best<Arch>& best) {
+bool coherent_through_blocks(const BlockPackets<Method, AnyHit, Arch>& blocks, int min_rays,
+                             const simd::RayLanes<Arch>& lanes_in, const PacketBoxes<Method, Arch>& boxes,
+                             typename lanes<Arch>::M valid, int key, typename lanes<Arch>::M& any, Ids&& ids,
+                             std::size_t m, bool& wrote, QueuePtr<BlockTracer<Method, AnyHit, Arch>> queue,
+                             Best<Arch>& best) {
   if (std::popcount(simd::lane_bits<Arch>(valid)) < min_rays) return false;
-  const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
   if (!PacketSpan<Method, Arch>::shares_planes(boxes, valid)) return false;
   best = blocks.trace_apart(lanes_in, boxes, valid, key, any, ids, m, wrote, queue);
   return true;
@@ -543,7 +546,7 @@ POLYHIT_FLATTEN void run_embree_packets(const Job& job) {
   const BlockPackets<Method, AnyHit, Arch> blocks(job);
   constexpr int min_rays = std::max<int>(1, int(lanes<Arch>::width) / 4);
   scene_box_packets<Method, AnyHit, Arch>(job, through_embree, [&](auto&&... a) {
-    return coherent_through_blocks<Method, AnyHit, Arch>(blocks, job, min_rays, a...);
+    return coherent_through_blocks<Method, AnyHit, Arch>(blocks, min_rays, a...);
   });
 }
 
@@ -562,14 +565,17 @@ void run_soup_packets(const Job& job) {
     run_ray_packets<Method, AnyHit, Arch>(
         job, [&](const simd::RayLanes<Arch>& lanes_in, M valid, int key, M& any, auto&& ids, std::size_t m,
                  bool& wrote) {
-          valid = may_reach_box<Method, Arch>(lanes_in, valid, *job.scene_box);
+          // (one set-up of the rays for the soup's box and the blocks' path; job.extent is
+          // the soup box's, as scene_box_packets says)
+          const PacketBoxes<Method, Arch> boxes(lanes_in, job.extent);
+          valid = boxes.reach(valid, job.scene_box->lo, job.scene_box->hi);
           // a packet the soup would test whole goes through the blocks instead when its rays
           // share their entry planes on two slabs (PacketSpan): then its blocks' and its
           // primitives' boxes can drop most of the soup
           if (blocks && !soup.alone(valid)) {
             Best<Arch> best;
-            if (coherent_through_blocks<Method, AnyHit, Arch>(*blocks, job, 1, lanes_in, valid, key, any, ids, m, wrote,
-                                                              queue, best))
+            if (coherent_through_blocks<Method, AnyHit, Arch>(*blocks, 1, lanes_in, boxes, valid, key, any, ids, m,
+                                                              wrote, queue, best))
               return best;
           }
           return soup.step(lanes_in, valid, key, any, ids, m, wrote, queue);

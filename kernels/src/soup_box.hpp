@@ -198,11 +198,4 @@ struct PacketSpan {
   }
 };
 
-// The lanes of `valid` whose ray may reach the soup's box.
-template <class Method, class Arch>
-typename simd::lanes<Arch>::M may_reach_box(const simd::RayLanes<Arch>& r, typename simd::lanes<Arch>::M valid,
-                                            const SceneBox& box) {
-  return PacketBoxes<Method, Arch>(r, box.extent).reach(valid, box.lo, box.hi);
-}
-
 }  // namespace polyhit::detail
